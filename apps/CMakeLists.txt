@@ -1,0 +1,1 @@
+# Thin applications: each parses its input, calls the library, writes results.

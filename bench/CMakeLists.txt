@@ -1,0 +1,22 @@
+find_package(benchmark REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_executable(hullpoint-bench
+  main.cpp
+  stream_triad.cpp
+  core_math.cpp)
+target_link_libraries(hullpoint-bench PRIVATE hullpoint::hullpoint benchmark::benchmark Eigen3::Eigen)
+hullpoint_warnings(hullpoint-bench)
+install(TARGETS hullpoint-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Each benchmark family once at a tiny size as a ctest smoke run (it checks
+# that the benchmark still runs; timings are never checked in tests).
+set(HULLPOINT_BENCH_FAMILIES
+  stream_triad
+  sym_eigen eigen_sym_eigen spd_solve eigen_spd_solve)
+if(HULLPOINT_ENABLE_TESTS AND NOT HULLPOINT_HAS_CUDA)
+  foreach(_family IN LISTS HULLPOINT_BENCH_FAMILIES)
+    add_test(NAME bench_smoke.${_family}
+             COMMAND hullpoint-bench --hullpoint_smoke --benchmark_min_time=0.001 "--benchmark_filter=^${_family}(/|$)")
+    set_tests_properties(bench_smoke.${_family} PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match any benchmarks")
+  endforeach()
+endif()

@@ -1,0 +1,42 @@
+#pragma once
+// Shared pieces of hullpoint-bench: problem sizes (tiny under
+// --hullpoint_smoke), fenced manual timing, and the rate counters every
+// kernel benchmark reports.
+
+#include <benchmark/benchmark.h>
+
+#include <Kokkos_Core.hpp>
+
+#include <chrono>
+
+namespace hullpoint::bench {
+
+// Set by main() from --hullpoint_smoke: every benchmark shrinks to a size
+// that runs in milliseconds, so ctest can check that each one still works.
+bool& smoke();
+
+inline long problem_size(long full, long tiny = 256) { return smoke() ? tiny : full; }
+
+// Times one call of f between fences (UseManualTime), so asynchronous device
+// work is measured, not its launch.
+template <class F>
+void time_iteration(benchmark::State& state, F&& f) {
+  Kokkos::fence();
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  Kokkos::fence();
+  const auto t1 = std::chrono::steady_clock::now();
+  state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+}
+
+// particles_per_second on every kernel benchmark, bytes_per_second where the
+// kernel's memory traffic is known (per iteration).
+inline void set_rates(benchmark::State& state, double particles, double bytes = 0.0) {
+  state.counters["particles_per_second"] =
+      benchmark::Counter(particles, benchmark::Counter::kIsIterationInvariantRate);
+  if (bytes > 0.0) {
+    state.counters["bytes_per_second"] = benchmark::Counter(bytes, benchmark::Counter::kIsIterationInvariantRate);
+  }
+}
+
+}  // namespace hullpoint::bench

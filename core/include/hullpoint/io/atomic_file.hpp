@@ -1,0 +1,24 @@
+#pragma once
+// Files that appear complete or not at all: written under a temporary name
+// beside the target and renamed into place, so an interrupted run never
+// leaves a truncated file under the final name.
+
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace hullpoint::io {
+
+// Temporary name used while `target` is being written (same folder, so the
+// rename is atomic on POSIX file systems).
+std::filesystem::path temporary_path_for(const std::filesystem::path& target);
+
+// Moves a fully written temporary file onto target; throws hullpoint::Error.
+void commit_file(const std::filesystem::path& temporary, const std::filesystem::path& target);
+
+// Calls write(stream) on a temporary file, flushes, then renames it onto
+// target. On any failure the temporary is removed and hullpoint::Error thrown.
+void write_file_atomically(const std::filesystem::path& target, const std::function<void(std::ostream&)>& write);
+
+}  // namespace hullpoint::io

@@ -1,0 +1,50 @@
+find_package(Catch2 2.13 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(Catch)
+
+add_library(hullpoint_test_main STATIC common/main.cpp)
+target_link_libraries(hullpoint_test_main PUBLIC Catch2::Catch2 Kokkos::kokkos)
+target_include_directories(hullpoint_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+set(HULLPOINT_TEST_BACKENDS "${HULLPOINT_BACKENDS}" CACHE STRING
+    "Execution spaces the kernel tests run on (subset of: ${HULLPOINT_BACKENDS})")
+foreach(_backend IN LISTS HULLPOINT_TEST_BACKENDS)
+  if(NOT _backend IN_LIST HULLPOINT_BACKENDS)
+    message(FATAL_ERROR "HULLPOINT_TEST_BACKENDS names ${_backend}, which this Kokkos does not enable (${HULLPOINT_BACKENDS})")
+  endif()
+endforeach()
+set(_test_backends "")  # in the canonical order of HULLPOINT_BACKENDS, as backends.hpp lists them
+foreach(_backend IN LISTS HULLPOINT_BACKENDS)
+  if(_backend IN_LIST HULLPOINT_TEST_BACKENDS)
+    list(APPEND _test_backends ${_backend})
+    target_compile_definitions(hullpoint_test_main PUBLIC HULLPOINT_TEST_BACKEND_${_backend}=1)
+  endif()
+endforeach()
+
+# hullpoint_add_test(NAME SOURCES ... [LIBS ...] [HOST_ONLY])
+# Kernel tests are TEMPLATE_LIST_TEST_CASEs over Backends; each instance
+# becomes one ctest entry named "<NAME>: <case> - Backends - <k> [<BACKEND>]".
+# HOST_ONLY binaries hold plain TEST_CASEs (parsers, host-side tools).
+function(hullpoint_add_test name)
+  cmake_parse_arguments(ARG "HOST_ONLY" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE hullpoint_test_main hullpoint::hullpoint Eigen3::Eigen ${ARG_LIBS})
+  hullpoint_warnings(${name})
+  if(HULLPOINT_HAS_CUDA)
+    # Listing the cases would run the binary at build time, which needs a GPU:
+    # one ctest entry per binary; bench/gpu-check.sh runs them on the card.
+    add_test(NAME ${name} COMMAND ${name})
+  elseif(ARG_HOST_ONLY)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  else()
+    set(_index 0)
+    foreach(_backend IN LISTS _test_backends)
+      catch_discover_tests(${name} TEST_SPEC "*- ${_index}" TEST_PREFIX "${name}: "
+                           TEST_SUFFIX " [${_backend}]")
+      math(EXPR _index "${_index} + 1")
+    endforeach()
+  endif()
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(headers)
+add_subdirectory(install)

@@ -1,0 +1,2 @@
+hullpoint_add_test(test_core_math SOURCES test_sym_eigen.cpp test_spd_solve.cpp)
+hullpoint_add_test(test_neighbor_list SOURCES test_neighbor_list.cpp)
