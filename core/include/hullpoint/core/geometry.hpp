@@ -4,6 +4,8 @@
 
 #include <hullpoint/core/sym_tensor.hpp>
 
+#include <type_traits>
+
 namespace hullpoint {
 
 struct Planar2D {
@@ -11,6 +13,7 @@ struct Planar2D {
   static constexpr bool axisymmetric = false;
   using Stress = SymTensor<2>;
   static constexpr int stress_components = 3;  // xx, yy, xy
+  static constexpr int gradient_components = 4;  // L_ab = du_a/dx_b at a * 2 + b
   static constexpr const char* name = "planar2d";
 };
 
@@ -20,6 +23,7 @@ struct Axisymmetric2D {
   static constexpr bool axisymmetric = true;
   using Stress = AxiSymTensor;
   static constexpr int stress_components = 4;  // rr, zz, rz, tt
+  static constexpr int gradient_components = 5;  // in-plane L at a * 2 + b, then the hoop rate u_r / r
   static constexpr const char* name = "axisymmetric2d";
 };
 
@@ -28,6 +32,7 @@ struct Cartesian3D {
   static constexpr bool axisymmetric = false;
   using Stress = SymTensor<3>;
   static constexpr int stress_components = 6;  // xx, yy, zz, yz, xz, xy
+  static constexpr int gradient_components = 9;  // L_ab = du_a/dx_b at a * 3 + b
   static constexpr const char* name = "cartesian3d";
 };
 
