@@ -135,9 +135,8 @@ build_kokkos() {
   check_disk "$cache_root" 1500
   command -v apt-get >/dev/null 2>&1 || die "apt-get not found: cannot fetch Debian's trilinos source"
   enable_deb_src
-  local work
-  work=$(mktemp -d "$cache_root/.kokkos-work.XXXXXX")
-  trap 'rm -rf "$work"' EXIT
+  work=$(mktemp -d "$cache_root/.kokkos-work.XXXXXX")  # global: the EXIT trap reads it
+  trap 'rm -rf "${work:-}"' EXIT
   say "downloading Debian's trilinos source package (Kokkos $kokkos_version is packages/kokkos)"
   (cd "$work" && apt-get source --download-only -qq trilinos >/dev/null 2>&1) \
     || die "download of the trilinos source package failed"
