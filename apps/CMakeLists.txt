@@ -1,1 +1,3 @@
 # Thin applications: each parses its input, calls the library, writes results.
+add_subdirectory(neighbors)
+add_subdirectory(noh)

@@ -3,8 +3,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_executable(hullpoint-bench
   main.cpp
   stream_triad.cpp
-  core_math.cpp)
+  core_math.cpp
+  mls.cpp
+  tensor_viscosity.cpp
+  interior_hull.cpp)
+find_package(Qhull REQUIRED)
 target_link_libraries(hullpoint-bench PRIVATE hullpoint::hullpoint benchmark::benchmark Eigen3::Eigen)
+target_link_libraries(hullpoint-bench PRIVATE Qhull::qhull_r)
 hullpoint_warnings(hullpoint-bench)
 install(TARGETS hullpoint-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
@@ -12,7 +17,10 @@ install(TARGETS hullpoint-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # that the benchmark still runs; timings are never checked in tests).
 set(HULLPOINT_BENCH_FAMILIES
   stream_triad
-  sym_eigen eigen_sym_eigen spd_solve eigen_spd_solve)
+  sym_eigen eigen_sym_eigen spd_solve eigen_spd_solve
+  mls_gradient mls_divergence eigen_mls_gradient eigen_mls_divergence
+  tensor_viscosity
+  interior_hull qhull_per_particle qhull_delaunay)
 if(HULLPOINT_ENABLE_TESTS AND NOT HULLPOINT_HAS_CUDA)
   foreach(_family IN LISTS HULLPOINT_BENCH_FAMILIES)
     add_test(NAME bench_smoke.${_family}

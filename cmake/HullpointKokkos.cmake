@@ -26,3 +26,4 @@ if("CUDA" IN_LIST Kokkos_DEVICES)
 else()
   set(HULLPOINT_HAS_CUDA OFF)
 endif()
+include(HullpointCuda)        # hullpoint_cuda_targets(target): sm_90 code beside Kokkos' arch

@@ -10,4 +10,5 @@ function(hullpoint_warnings target)
   if(HULLPOINT_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  hullpoint_cuda_targets(${target})  # cmake/HullpointCuda.cmake
 endfunction()

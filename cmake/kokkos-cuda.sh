@@ -10,8 +10,9 @@ set -euo pipefail
 
 cmd="${1:-}"
 src="${2:-}"
-[ -n "$cmd" ] && [ -n "$src" ] && [ -d "$src/core/src/Cuda" ] || {
-  echo "usage: kokkos-cuda.sh cmake-args|patch KOKKOS_SOURCE_DIR" >&2; exit 2; }
+if [ -z "$cmd" ] || [ ! -d "$src/core/src/Cuda" ]; then
+  echo "usage: kokkos-cuda.sh cmake-args|patch KOKKOS_SOURCE_DIR" >&2; exit 2
+fi
 src=$(cd "$src" && pwd)
 
 case "$cmd" in
@@ -36,7 +37,7 @@ patch)
   wrapper="$src/bin/nvcc_wrapper"
 
   # (1) CUDA 13: __half's conversions from half_t are no longer found implicitly and
-  # __half2double is gone. In the CUDA >= 11.1 branch (after the marker comment) pass
+  # __half2double is gone. In the CUDA >= 11.1 branch ("CUDA 11.1 versions follow") pass
   # the storage type explicitly and widen __half2float's result to double. Also define
   # the bool conversions that branch forgot (a warning in every user file, so -Werror
   # breaks where Kokkos is not included as a system header).
@@ -80,16 +81,18 @@ cast_from_half(half_t val) { return static_cast<T>(cast_from_half<float>(val)); 
   # (for Kokkos and for every downstream project) use; default to our AMPERE80 arch.
   # (3b) nvcc_wrapper allows one -arch/-gencode and hands unknown flags to the host
   # compiler; pass nvcc's --generate-code=... through, to add GPUs beside -arch=sm_80.
+  # shellcheck disable=SC2016  # $cuda_args and $1 belong to nvcc_wrapper
   grep -q 'hullpoint' "$wrapper" || sed -i \
     -e 's|^default_arch="sm_35"$|default_arch="sm_80"  # hullpoint: nvcc 13 rejects sm_35|' \
     -e 's#^  \#Handle -arch argument .* with = sign$#  --generate-code=*)  \# hullpoint: extra code targets go to nvcc\n    cuda_args="$cuda_args $1"\n    ;;\n&#' \
     "$wrapper"
 
   # Fail loudly if this Kokkos differs from the one the fixes were written for.
-  [ "$(grep -c 'KOKKOS_IMPL_HALF_ARG(val)' "$half")" -ge 8 ] \
-    && grep -q 'cudaMemPrefetchAsync(ptr, bytes, loc, 0' "$space" \
-    && grep -q '^default_arch="sm_80"' "$wrapper" && grep -q '^  --generate-code=' "$wrapper" \
-    || { echo "kokkos-cuda.sh: patch did not apply to $src" >&2; exit 1; }
+  if [ "$(grep -c 'KOKKOS_IMPL_HALF_ARG(val)' "$half")" -lt 8 ] \
+     || ! grep -q 'cudaMemPrefetchAsync(ptr, bytes, loc, 0' "$space" \
+     || ! grep -q '^default_arch="sm_80"' "$wrapper" || ! grep -q '^  --generate-code=' "$wrapper"; then
+    echo "kokkos-cuda.sh: patch did not apply to $src" >&2; exit 1
+  fi
   ;;
 *) echo "kokkos-cuda.sh: unknown subcommand '$cmd'" >&2; exit 2 ;;
 esac

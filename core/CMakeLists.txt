@@ -10,10 +10,25 @@ install(DIRECTORY include/hullpoint/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
 
 # hullpoint::io: compiled file output (atomic writes; HDF5/XDMF where enabled).
 add_library(hullpoint_io
-  src/atomic_file.cpp)
+  src/atomic_file.cpp
+  src/point_csv.cpp
+  src/snapshot.cpp
+  src/restart.cpp
+  src/json_summary.cpp
+  src/deck.cpp
+  src/progress.cpp)
 add_library(hullpoint::io ALIAS hullpoint_io)
 set_target_properties(hullpoint_io PROPERTIES EXPORT_NAME io OUTPUT_NAME hullpoint_io)
 target_link_libraries(hullpoint_io PUBLIC hullpoint)
+# Decks and summaries: toml++ is compiled header-only into deck.cpp, so a
+# consumer needs neither its package nor its shared library; nlohmann_json is
+# public because json_summary.hpp takes a nlohmann::json.
+find_package(tomlplusplus 3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+target_include_directories(hullpoint_io PRIVATE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(hullpoint_io PUBLIC nlohmann_json::nlohmann_json)
+hullpoint_host_only_sources(src/deck.cpp)  # toml++ does not pass nvcc's front end
+set_property(SOURCE src/json_summary.cpp APPEND PROPERTY COMPILE_DEFINITIONS HULLPOINT_VERSION_STRING="${PROJECT_VERSION}")
 if(HULLPOINT_ENABLE_HDF5)
   # HDF5 stays behind hullpoint::io's compiled interface: its headers are
   # private and its libraries are linked by path, so a consumer needs no

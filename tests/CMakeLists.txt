@@ -46,5 +46,7 @@ function(hullpoint_add_test name)
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(verification)
+add_subdirectory(verification/neighbors)
 add_subdirectory(headers)
 add_subdirectory(install)

@@ -49,9 +49,18 @@ Kokkos::View<double**, Kokkos::LayoutLeft, typename Space::memory_space> to_devi
   return d;
 }
 
+// Host-accessible View of d's data (d itself where d is host memory).
 template <class View>
 auto to_host(const View& d) {
   return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), d);
+}
+
+// Independent host copy of d, e.g. to keep a state for later comparison.
+template <class View>
+auto host_copy(const View& d) {
+  auto h = Kokkos::create_mirror(Kokkos::HostSpace(), d);
+  Kokkos::deep_copy(h, d);
+  return h;
 }
 
 }  // namespace hullpoint::test

@@ -1,10 +1,12 @@
 // A host code that keeps its particles in plain std::vector storage, wraps
-// them in unmanaged Views (no copy) and calls hullpoint on them.
+// them in unmanaged Views (no copy) and calls a hullpoint kernel on them: the
+// MLS velocity gradient of a linear velocity field on a small staggered patch.
 #include <hullpoint/core/neighbor_list.hpp>
-#include <hullpoint/core/sym_eigen.hpp>
 #include <hullpoint/core/views.hpp>
+#include <hullpoint/kernels/mls_gradient.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <vector>
 
@@ -12,39 +14,52 @@ int main(int argc, char* argv[]) {
   Kokkos::ScopeGuard kokkos(argc, argv);
   using Space = Kokkos::DefaultHostExecutionSpace;
 
-  // A 4 x 1 row of points, spacing 1 along x: column-major (n, 2) storage.
-  const int n = 4;
-  std::vector<double> xy = {0, 1, 2, 3, /* y: */ 0, 0, 0, 0};
-  std::vector<double> lambda_max(n, -1.0);
-  hullpoint::UnmanagedHostVectorView x(xy.data(), n, 2);
-  hullpoint::UnmanagedHostScalarView out(lambda_max.data(), n);
+  // 3 x 3 velocity nodes and 2 x 2 stress points at the cell centres, all
+  // slightly perturbed; column-major (n, 2) storage as the Views expect.
+  const int nv = 9, ns = 4;
+  const double G[2][2] = {{0.5, -1.25}, {2.0, 0.75}};  // u = u0 + G x
+  std::vector<double> vx(2 * nv), vu(2 * nv), sx(2 * ns), su(2 * ns), L(4 * ns, -1.0);
+  std::vector<std::uint32_t> status(ns, 99u);
+  auto place = [&](std::vector<double>& x, std::vector<double>& u, int n, int i, double px, double py) {
+    x[i] = px + 0.05 * std::sin(3.0 * i + 1.0);
+    x[n + i] = py + 0.05 * std::cos(5.0 * i);
+    for (int a = 0; a < 2; ++a) u[a * n + i] = 0.1 * (a + 1) + G[a][0] * x[i] + G[a][1] * x[n + i];
+  };
+  for (int i = 0; i < nv; ++i) place(vx, vu, nv, i, i % 3, i / 3);
+  for (int i = 0; i < ns; ++i) place(sx, su, ns, i, 0.5 + i % 2, 0.5 + i / 2);
 
-  // Neighbors: the adjacent points in the row.
+  hullpoint::UnmanagedHostVectorView x_v(vx.data(), nv, 2), u_v(vu.data(), nv, 2), x_s(sx.data(), ns, 2),
+      u_s(su.data(), ns, 2), grad(L.data(), ns, 4);
+  Kokkos::View<std::uint32_t*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>> flags(status.data(), ns);
+
+  // Each stress point's neighbours: the four corners of its cell.
   auto list = hullpoint::build_neighbor_list(
-      Space(), n, [=](int i) { return (i > 0) + (i < n - 1); },
-      [=](int i, hullpoint::NeighborSlot s) {
-        int k = 0;
-        if (i > 0) s[k++] = i - 1;
-        if (i < n - 1) s[k++] = i + 1;
+      Space(), ns, [](int) { return 4; },
+      [](int i, hullpoint::NeighborSlot s) {
+        const int base = i % 2 + 3 * (i / 2);
+        s[0] = base;
+        s[1] = base + 1;
+        s[2] = base + 3;
+        s[3] = base + 4;
       });
-  // Largest eigenvalue of each particle's anisotropy tensor, into the vector.
-  Kokkos::parallel_for(
-      "consumer::anisotropy", Kokkos::RangePolicy<Space>(0, n), [=](int i) {
-        hullpoint::Mat<2> A = hullpoint::Mat<2>::zero();
-        for (int k = 0; k < list.count(i); ++k) {
-          const int j = list.neighbor(i, k);
-          const hullpoint::Vec<2> d{{x(j, 0) - x(i, 0), x(j, 1) - x(i, 1)}};
-          hullpoint::add_outer(A, 1.0 / list.count(i), d, d);
-        }
-        out(i) = hullpoint::sym_eigen(A).lambda[0];
-      });
+  hullpoint::mls_velocity_gradient<hullpoint::Planar2D>(Space(), x_s, u_s, x_v, u_v, list, hullpoint::MlsParams{},
+                                                        grad, flags);
   Kokkos::fence();
-  for (int i = 0; i < n; ++i) {
-    if (std::abs(lambda_max[i] - 1.0) > 1e-14) {
-      std::printf("particle %d: lambda_max = %g, expected 1\n", i, lambda_max[i]);
+
+  for (int i = 0; i < ns; ++i) {
+    if (status[i] != 0u) {
+      std::printf("stress point %d: status %u\n", i, status[i]);
       return 1;
     }
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) {
+        const double l = L[(a * 2 + b) * ns + i];
+        if (!(std::abs(l - G[a][b]) <= 1e-12)) {
+          std::printf("stress point %d: L(%d,%d) = %.17g, expected %g\n", i, a, b, l, G[a][b]);
+          return 1;
+        }
+      }
   }
-  std::printf("hullpoint consumer: %d particles ok\n", n);
+  std::printf("hullpoint consumer: velocity gradient exact on %d stress points\n", ns);
   return 0;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // Per-particle membership bits: boundary layers and symmetry planes.
 
+#include <Kokkos_Macros.hpp>
+
 #include <cstdint>
 
 namespace hullpoint {
@@ -14,7 +16,7 @@ constexpr std::uint32_t symmetry_y = 1u << 3;    // on the plane y = 0 (z = 0 in
 constexpr std::uint32_t symmetry_z = 1u << 4;    // on the plane z = 0 (3D)
 
 // Symmetry bit of the plane normal to axis a.
-constexpr std::uint32_t symmetry(int a) { return symmetry_x << a; }
+KOKKOS_INLINE_FUNCTION constexpr std::uint32_t symmetry(int a) { return symmetry_x << a; }
 }  // namespace flags
 
 }  // namespace hullpoint

@@ -1,0 +1,86 @@
+#include "noh_config.hpp"
+
+#include <hullpoint/core/error.hpp>
+#include <hullpoint/core/geometry.hpp>
+
+#include <cmath>
+
+namespace noh_app {
+
+using hullpoint::io::Deck;
+
+const std::vector<std::string>& deck_keys() {
+  static const std::vector<std::string> keys = {
+      "problem.geometry",       "problem.title",
+      "mesh.spacing",           "mesh.extent",
+      "gas.gamma",              "gas.rho0",          "gas.inflow_speed",
+      "viscosity.a1",           "viscosity.a2",      "viscosity.q1_form", "viscosity.q2_form",
+      "neighbors.blend",
+      "time.cfl",               "time.t_end",        "time.growth_cap",   "time.dt_initial", "time.max_steps",
+      "output.snapshot_interval", "output.restart_interval"};
+  return keys;
+}
+
+int symmetry_factor(Geometry g) {
+  switch (g) {
+    case Geometry::cylindrical: return hullpoint::noh::symmetry_factor<hullpoint::Planar2D>();
+    case Geometry::spherical: return hullpoint::noh::symmetry_factor<hullpoint::Cartesian3D>();
+    default: return hullpoint::noh::symmetry_factor<hullpoint::Axisymmetric2D>();
+  }
+}
+
+const char* geometry_tag_name(Geometry g) {
+  switch (g) {
+    case Geometry::cylindrical: return hullpoint::Planar2D::name;
+    case Geometry::spherical: return hullpoint::Cartesian3D::name;
+    default: return hullpoint::Axisymmetric2D::name;
+  }
+}
+
+hullpoint::noh::Exact Config::exact() const {
+  return {symmetry_factor(geometry), setup.gamma, setup.rho0, setup.inflow_speed};
+}
+
+Config read_config(const Deck& deck) {
+  namespace io = hullpoint::io;
+  deck.reject_unknown(deck_keys());  // first, so a misspelt key is named as such
+  Config c;
+  c.deck = deck.name();
+  c.title = deck.string("problem.title", "");
+  c.geometry_key = io::require_one_of(deck, "problem.geometry", {"rz", "cylindrical", "spherical"});
+  c.geometry = c.geometry_key == "cylindrical" ? Geometry::cylindrical
+               : c.geometry_key == "spherical" ? Geometry::spherical
+                                               : Geometry::rz;
+
+  c.setup.spacing = io::require_positive(deck, "mesh.spacing");
+  c.setup.extent = io::require_positive(deck, "mesh.extent");
+  const double cells = c.setup.extent / c.setup.spacing;
+  if (std::abs(cells - std::round(cells)) > 1e-9 * cells || std::round(cells) < 2)
+    deck.fail("mesh.extent", "must be a whole number (at least 2) of " + deck.describe("mesh.spacing"));
+
+  c.setup.gamma = io::require_greater(deck, "gas.gamma", 1.0);
+  c.setup.rho0 = io::require_positive(deck, "gas.rho0");
+  c.setup.inflow_speed = io::require_positive(deck, "gas.inflow_speed");
+
+  c.a1 = io::require_nonnegative(deck, "viscosity.a1");
+  c.a2 = io::require_nonnegative(deck, "viscosity.a2");
+  c.q1_form = io::require_one_of(deck, "viscosity.q1_form", {"symmetrized", "literal"}, c.q1_form);
+  c.q2_form = io::require_one_of(deck, "viscosity.q2_form", {"normalized", "continuous", "plain_sum"}, c.q2_form);
+
+  c.blend = io::require_in_range(deck, "neighbors.blend", 0.0, 1.0, c.blend);
+
+  c.cfl = io::require_in_range(deck, "time.cfl", 0.0, 1.0);
+  if (!(c.cfl > 0.0)) deck.fail("time.cfl", "must be in (0, 1]");
+  c.t_end = io::require_positive(deck, "time.t_end");
+  c.growth_cap = io::require_at_least(deck, "time.growth_cap", 1.0);
+  c.dt_initial = io::require_positive(deck, "time.dt_initial", 0.0);
+  c.max_steps = io::require_positive_integer(deck, "time.max_steps", c.max_steps);
+
+  c.snapshot_interval = io::require_nonnegative(deck, "output.snapshot_interval");
+  c.restart_interval = io::require_nonnegative(deck, "output.restart_interval");
+  return c;
+}
+
+Config read_config(const std::filesystem::path& deck_path) { return read_config(Deck::from_file(deck_path)); }
+
+}  // namespace noh_app

@@ -1,0 +1,70 @@
+#pragma once
+// The hullpoint-noh deck (TOML). Every key is checked before anything is
+// written; an unknown, mistyped, missing or non-physical key stops the run
+// with a message naming the deck and the key.
+//
+//   [problem]   geometry = "rz" | "cylindrical" | "spherical"   required
+//               title = "..."                                    optional
+//   [mesh]      spacing  > 0 (cm)                                required
+//               extent   > 0 (cm), a whole number (>= 2) of spacings
+//   [gas]       gamma > 1, rho0 > 0 (g/cm^3), inflow_speed > 0 (cm/us)   required
+//   [viscosity] a1 >= 0, a2 >= 0                                 required
+//               q1_form = "symmetrized" | "literal"              optional ("symmetrized")
+//               q2_form = "normalized" | "continuous" | "plain_sum"   optional ("normalized")
+//   [neighbors] blend in [0, 1]                                  optional (0.75)
+//   [time]      cfl in (0, 1], t_end > 0 (us), growth_cap >= 1   required
+//               dt_initial > 0 (us)                              optional (automatic)
+//               max_steps > 0                                    optional (10000000)
+//   [output]    snapshot_interval >= 0 (us; 0: first and last only)   required
+//               restart_interval  >= 0 (us; 0: at the end only)       required
+//
+// geometry: "rz" runs the spherical Noh in the (r, z) quadrant
+// (Axisymmetric2D), "cylindrical" the cylindrical Noh in an x-y quadrant
+// (Planar2D), "spherical" the spherical Noh in a 3D octant (Cartesian3D).
+
+#include <hullpoint/io/deck.hpp>
+#include <hullpoint/kernels/problems/noh_exact.hpp>
+#include <hullpoint/kernels/problems/noh_setup.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace noh_app {
+
+enum class Geometry { rz, cylindrical, spherical };
+
+struct Config {
+  std::string deck;   // the deck's file name, for messages
+  std::string title;
+  Geometry geometry = Geometry::rz;
+  std::string geometry_key = "rz";  // as the deck spells it
+  hullpoint::noh::Setup setup;      // [mesh] and [gas]
+  double a1 = 0.75;
+  double a2 = 4.0;
+  std::string q1_form = "symmetrized";
+  std::string q2_form = "normalized";
+  double blend = 0.75;
+  double cfl = 0.8;
+  double t_end = 60.0;
+  double growth_cap = 1.1;
+  double dt_initial = 0.0;  // 0: automatic
+  std::int64_t max_steps = 10000000;
+  double snapshot_interval = 0.0;
+  double restart_interval = 0.0;
+
+  hullpoint::noh::Exact exact() const;  // the exact solution this deck runs
+};
+
+// Every key the deck may hold, dotted ("gas.gamma").
+const std::vector<std::string>& deck_keys();
+
+Config read_config(const hullpoint::io::Deck& deck);
+Config read_config(const std::filesystem::path& deck_path);
+
+// Symmetry factor k and the library's geometry tag name.
+int symmetry_factor(Geometry g);
+const char* geometry_tag_name(Geometry g);
+
+}  // namespace noh_app

@@ -1,0 +1,215 @@
+#pragma once
+// Fused fits for the weights that need no length scale, W0 and W1: the
+// general path (mls_fit.hpp) first walks the neighbours for the largest
+// distance ell, then fits in y = x / ell. Here the fit accumulates in
+// physical offsets d = x_j - x_i and the largest distance comes out of the
+// same walk, which saves one or two passes over the neighbours:
+//   W1: w d d^T = n n^T is already O(1), exactly the scaled matrix;
+//   W0: the sums are divided by ell^2 afterwards, which is the same scaling.
+// Coincident neighbours can only be recognised once ell is known, so when
+// the walk finds one (min r^2 <= tol^2 max r^2) these functions return false
+// and the caller takes the general path, which excludes and flags it.
+// Results agree with the general path to round-off.
+
+#include <hullpoint/kernels/detail/mls_fit.hpp>
+
+#include <cstdint>
+
+namespace hullpoint::detail {
+
+// The source points of one target, walked in physical offsets.
+template <int D, class SourceX, class Indices>
+struct UnscaledNeighborhood {
+  const SourceX& sx;  // references, as in MlsStencil
+  const Indices& indices;
+  Vec<D> xi;
+  int begin, end, self;
+  double tol2;  // squared relative coincidence radius
+
+  // Walks once: f(j, d, w) for every neighbour; false on a bad index or a
+  // non-finite distance (status not_finite), or when one is coincident.
+  template <bool InverseSquare, class F>
+  KOKKOS_FORCEINLINE_FUNCTION bool walk(F&& f, double& max2, int& used, std::uint32_t& status) const {
+    const int n_src = static_cast<int>(sx.extent(0));
+    double min2 = 0.0;
+    max2 = 0.0;
+    used = 0;
+    bool finite = all_finite(xi);
+    for (int k = begin; k < end && finite; ++k) {
+      const int j = indices(k);
+      if (j == self) continue;
+      if (j < 0 || j >= n_src) {
+        finite = false;
+        break;
+      }
+      Vec<D> d = load_point<D>(sx, j);
+      d -= xi;
+      const double r2 = norm2(d);
+      finite = math::isfinite(r2);
+      min2 = used == 0 ? r2 : math::min(min2, r2);
+      max2 = math::max(max2, r2);
+      ++used;
+      f(j, d, InverseSquare ? 1.0 / r2 : 1.0);
+    }
+    if (!finite) {
+      status = neighbor_status::not_finite;
+      return false;
+    }
+    return used == 0 || min2 > tol2 * max2;
+  }
+};
+
+template <int D, class TargetX, class SourceX, class Offsets, class Indices>
+KOKKOS_FORCEINLINE_FUNCTION UnscaledNeighborhood<D, SourceX, Indices> make_unscaled(int i, const TargetX& tx,
+                                                                                const SourceX& sx,
+                                                                                const Offsets& offsets,
+                                                                                const Indices& indices, int self,
+                                                                                const MlsParams& p) {
+  return {sx, indices, load_point<D>(tx, i), offsets(i), offsets(i + 1), self,
+          p.coincident_tolerance * p.coincident_tolerance};
+}
+
+// (M7-M9) in one walk. Returns true when g and status are final.
+template <int D, int K, bool InverseSquare, class Hood, class SourceF>
+KOKKOS_FORCEINLINE_FUNCTION bool constrained_gradient_unscaled(const Hood& h, const SourceF& f, const double (&fi)[K],
+                                                          double max_condition, double (&g)[K][D],
+                                                          std::uint32_t& status, double& ell) {
+  Mat<D> B = Mat<D>::zero();
+  Vec<D> R[K];
+  for (int k = 0; k < K; ++k) R[k] = Vec<D>::zero();
+  double max2 = 0.0;
+  int used = 0;
+  std::uint32_t st = 0;
+  const bool ok = h.template walk<InverseSquare>(
+      [&](int j, const Vec<D>& d, double w) {
+        add_outer(B, w, d, d);
+        for (int k = 0; k < K; ++k) R[k] += (w * (f(j, k) - fi[k])) * d;
+      },
+      max2, used, st);
+  if (st) {  // bad input: the caller zeroes the outputs
+    status = st;
+    return true;
+  }
+  if (!ok) return false;
+  ell = math::sqrt(max2);
+  if (!InverseSquare && max2 > 0.0) {
+    const double s = 1.0 / max2;
+    B *= s;
+    for (int k = 0; k < K; ++k) R[k] *= s;
+  }
+  int rank = 0;
+  const Mat<D> Binv = mls_inverse(B, max_condition, rank);
+  bool finite = true;
+  for (int k = 0; k < K; ++k) {
+    const Vec<D> gk = Binv * R[k];
+    for (int b = 0; b < D; ++b) {
+      g[k][b] = gk[b];
+      finite = finite && math::isfinite(gk[b]);
+    }
+  }
+  if (!finite)
+    for (int k = 0; k < K; ++k)
+      for (int b = 0; b < D; ++b) g[k][b] = 0.0;
+  status = finite ? fit_status(used, D, 0, rank, D) : neighbor_status::not_finite;
+  return true;
+}
+
+// (M4-M6). The first neighbour is the reference: positions are taken
+// relative to it (x_j - x_0, not x_j - x_i) and its values are subtracted
+// from the fields, so the sums stay of the size of the stencil's spread even
+// when x_i lies far off (one-sided stencils). One walk accumulates raw
+// moments and centres them afterwards, C = S - W dbar dbar^T; its round-off
+// is that of the centred sums times 1 + W |dbar|^2 / tr C, so when that
+// factor exceeds 8 (a reference at the stencil's edge) a second walk sums the
+// centred products directly. Returns true when g, c and status are final.
+template <int D, int K, bool InverseSquare, class Hood, class SourceF>
+KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const SourceF& f, int k0, int kc,
+                                                 double max_condition, double (&g)[K][D], double (&c)[K],
+                                                 std::uint32_t& status, double& ell) {
+  double W = 0.0, max2 = 0.0;
+  Vec<D> x0 = Vec<D>::zero(), dbar = Vec<D>::zero();
+  Mat<D> C = Mat<D>::zero();
+  double fref[K], F[K];
+  Vec<D> R[K];
+  for (int k = 0; k < K; ++k) {
+    fref[k] = F[k] = 0.0;
+    R[k] = Vec<D>::zero();
+  }
+  int used = 0, seen = 0;
+  std::uint32_t st = 0;
+  const bool ok = h.template walk<InverseSquare>(
+      [&](int j, const Vec<D>&, double w) {
+        const Vec<D> xj = load_point<D>(h.sx, j);
+        if (seen++ == 0) {
+          x0 = xj;
+          for (int k = 0; k < kc; ++k) fref[k] = f(j, k0 + k);
+        }
+        const Vec<D> d = xj - x0;
+        W += w;
+        dbar += w * d;
+        add_outer(C, w, d, d);
+        for (int k = 0; k < kc; ++k) {
+          const double df = w * (f(j, k0 + k) - fref[k]);
+          F[k] += df;
+          R[k] += df * d;
+        }
+      },
+      max2, used, st);
+  if (st) {
+    status = st;
+    return true;
+  }
+  if (!ok) return false;
+  if (used == 0) return false;  // the general path handles the empty case
+  ell = math::sqrt(max2);
+  dbar *= 1.0 / W;
+  add_outer(C, -W, dbar, dbar);
+  for (int k = 0; k < kc; ++k) R[k] -= F[k] * dbar;
+  if (!(W * norm2(dbar) <= 8.0 * trace(C))) {
+    // About the means, so the centroid's round-off cancels to first order.
+    double fbar[K];
+    for (int k = 0; k < K; ++k) fbar[k] = fref[k] + F[k] / W;
+    C = Mat<D>::zero();
+    for (int k = 0; k < kc; ++k) R[k] = Vec<D>::zero();
+    for (int q = h.begin; q < h.end; ++q) {  // indices and distances were checked by the walk
+      const int j = h.indices(q);
+      if (j == h.self) continue;
+      const Vec<D> xj = load_point<D>(h.sx, j);
+      const double w = InverseSquare ? 1.0 / norm2(xj - h.xi) : 1.0;
+      const Vec<D> e = (xj - x0) - dbar;
+      add_outer(C, w, e, e);
+      for (int k = 0; k < kc; ++k) R[k] += (w * (f(j, k0 + k) - fbar[k])) * e;
+    }
+  }
+  if (!InverseSquare && max2 > 0.0) {  // both by ell^2: g = C^-1 R is unchanged
+    const double s = 1.0 / max2;
+    C *= s;
+    for (int k = 0; k < kc; ++k) R[k] *= s;
+  }
+  int rank = 0;
+  const Mat<D> Cinv = mls_inverse(C, max_condition, rank);
+  const Vec<D> centroid = dbar + (x0 - h.xi);  // relative to x_i
+  bool finite = true;
+  for (int k = 0; k < K; ++k) {
+    c[k] = 0.0;
+    for (int b = 0; b < D; ++b) g[k][b] = 0.0;
+  }
+  for (int k = 0; k < kc; ++k) {
+    const Vec<D> gk = Cinv * R[k];
+    c[k] = fref[k] + F[k] / W - dot(gk, centroid);
+    finite = finite && math::isfinite(c[k]);
+    for (int b = 0; b < D; ++b) {
+      g[k][b] = gk[b];
+      finite = finite && math::isfinite(gk[b]);
+    }
+  }
+  if (!finite)
+    for (int k = 0; k < K; ++k) {
+      c[k] = 0.0;
+      for (int b = 0; b < D; ++b) g[k][b] = 0.0;
+    }
+  status = finite ? fit_status(used, D + 1, 0, rank, D) : neighbor_status::not_finite;
+  return true;
+}
+
+}  // namespace hullpoint::detail

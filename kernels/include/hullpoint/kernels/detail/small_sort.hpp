@@ -1,0 +1,34 @@
+#pragma once
+// In-place sort of a short index array on the device: heapsort needs no
+// scratch, no recursion, and stays O(k log k) when a radius larger than the
+// domain makes one row hold every particle.
+
+#include <Kokkos_Core.hpp>
+
+namespace hullpoint::detail {
+
+KOKKOS_INLINE_FUNCTION void sift_down(int* a, int root, int end) {
+  while (true) {
+    int child = 2 * root + 1;
+    if (child >= end) return;
+    if (child + 1 < end && a[child] < a[child + 1]) ++child;
+    if (!(a[root] < a[child])) return;
+    const int t = a[root];
+    a[root] = a[child];
+    a[child] = t;
+    root = child;
+  }
+}
+
+// Ascending order of a[0..n).
+KOKKOS_INLINE_FUNCTION void heap_sort(int* a, int n) {
+  for (int start = n / 2 - 1; start >= 0; --start) sift_down(a, start, n);
+  for (int end = n - 1; end > 0; --end) {
+    const int t = a[0];
+    a[0] = a[end];
+    a[end] = t;
+    sift_down(a, 0, end);
+  }
+}
+
+}  // namespace hullpoint::detail

@@ -1,0 +1,212 @@
+#pragma once
+// Per-stress-point evaluation of Q = Q1 + Q2 (METHOD 5.2, 5.3, 5.7): one
+// thread per stress point, one pass over its velocity neighbours. The forms
+// are template parameters, so the pair loop carries no runtime dispatch.
+
+#include <hullpoint/core/geometry.hpp>
+#include <hullpoint/core/mat.hpp>
+#include <hullpoint/core/neighbor_list.hpp>
+#include <hullpoint/core/sym_tensor.hpp>
+#include <hullpoint/core/vec.hpp>
+#include <hullpoint/kernels/viscosity_params.hpp>
+
+#include <type_traits>
+
+namespace hullpoint::detail {
+
+// The host parameters as the kernels see them (squares precomputed).
+struct ViscosityCoefficients {
+  double a1;
+  double a2;
+  double switch_tol2;  // eps_s^2
+  double floor4;       // eps_u^4
+  bool hoop_q1;
+
+  static ViscosityCoefficients from(const ViscosityParams& p) {
+    const double f2 = p.velocity_floor * p.velocity_floor;
+    return ViscosityCoefficients{p.a1, p.a2, p.switch_tolerance * p.switch_tolerance, f2 * f2, p.hoop_q1};
+  }
+};
+
+// x.u < -eps |x||u| without a square root; false whenever x or u is 0.
+KOKKOS_INLINE_FUNCTION bool approaching(double xu, double xx, double uu, double switch_tol2) {
+  return xu < 0.0 && xu * xu > switch_tol2 * xx * uu;
+}
+
+// Q of one stress point: the in-plane/3-D tensor (full, Q1 possibly not
+// symmetric) and the hoop component (rz only, else 0).
+template <int D>
+struct PointViscosity {
+  Mat<D> q;
+  double q_tt;
+};
+
+template <class Geometry, Q2Form F2, Q1Form F1, class SX, class SU, class Rho, class C, class VX, class VU, class Mem>
+struct ViscosityEvaluator {
+  static constexpr int D = Geometry::dim;
+  SX sx;
+  SU su;
+  Rho rho;
+  C c;
+  VX vx;
+  VU vu;
+  NeighborList<Mem> nl;
+  ViscosityCoefficients k;
+
+  KOKKOS_INLINE_FUNCTION PointViscosity<D> operator()(int i) const {
+    Vec<D> xs, us;
+    for (int a = 0; a < D; ++a) {
+      xs[a] = sx(i, a);
+      us[a] = su(i, a);
+    }
+    double s2[D][D];  // sum w u (x) u, upper triangle
+    double m1[D][D];  // sum n (x) u
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) s2[a][b] = m1[a][b] = 0.0;
+    double w_sum = 0.0;   // (V2) denominator
+    double u4_sum = 0.0;  // Variant B denominator
+    double r_sum = 0.0;   // tr G, for the hoop length scale
+
+    const int end = nl.offsets(i + 1);
+    // (V2) is a weighted mean, so its weights may be scaled freely: measured
+    // in units of the largest relative speed they neither underflow (|u|^4
+    // of a round-off velocity is subnormal, and a2 rho / sum w then inf)
+    // nor overflow.
+    double inv_u2_max = 1.0;
+    if (F2 == Q2Form::normalized) {
+      double u2_max = 0.0;
+      for (int p = nl.offsets(i); p < end; ++p) {
+        const int j = nl.indices(p);
+        double uu = 0.0;
+        for (int a = 0; a < D; ++a) uu += (vu(j, a) - us[a]) * (vu(j, a) - us[a]);
+        u2_max = math::max(u2_max, uu);
+      }
+      // Relative speeds below 1e-140 are round-off: no second-order part.
+      inv_u2_max = u2_max > 1e-280 ? 1.0 / u2_max : 0.0;
+    }
+    for (int p = nl.offsets(i); p < end; ++p) {
+      const int j = nl.indices(p);
+      Vec<D> x, u;
+      for (int a = 0; a < D; ++a) {
+        x[a] = vx(j, a) - xs[a];
+        u[a] = vu(j, a) - us[a];
+      }
+      const double xx = dot(x, x), uu = dot(u, u), xu = dot(x, u);
+      if (F2 == Q2Form::continuous) u4_sum += uu * uu;
+      if (!(xx > 0.0)) continue;  // coincident points have no direction
+      const double r = math::sqrt(xx), inv_r = 1.0 / r;
+      r_sum += r;
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) m1[a][b] += inv_r * x[a] * u[b];
+      if (approaching(xu, xx, uu, k.switch_tol2)) {
+        const double xu_r = xu * inv_r;
+        const double t = xu_r * xu_r * inv_u2_max;  // |u|^2 cos^2, in units of max |u|^2 for (V2)
+        double w;
+        if (F2 == Q2Form::plain_sum) {
+          const double cos2 = t / uu;
+          w = cos2 * cos2;
+        } else {
+          w = t * t;
+        }
+        w_sum += w;
+        for (int a = 0; a < D; ++a)
+          for (int b = a; b < D; ++b) s2[a][b] += w * u[a] * u[b];
+      }
+    }
+
+    double scale2 = 0.0;
+    const double rho_i = rho(i);
+    if (F2 == Q2Form::normalized) {
+      // A subnormal sum comes only from pairs ~1e-75 times slower than the
+      // fastest one, whose Q2 ~ a2 rho |u|^2 is zero in double anyway.
+      if (w_sum > 1e-290) scale2 = k.a2 * rho_i / w_sum;
+    } else if (F2 == Q2Form::continuous) {
+      const double den = u4_sum + k.floor4;
+      if (den > 0.0) scale2 = k.a2 * rho_i / den;
+    } else {
+      scale2 = k.a2 * rho_i;
+    }
+    const double scale1 = -k.a1 * rho_i * c(i);
+
+    PointViscosity<D> out;
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) {
+        const double q2 = scale2 * (a <= b ? s2[a][b] : s2[b][a]);
+        const double q1 = (F1 == Q1Form::literal) ? m1[a][b] : 0.5 * (m1[a][b] + m1[b][a]);
+        out.q(a, b) = q2 + scale1 * q1;
+      }
+    out.q_tt = 0.0;
+    if (Geometry::axisymmetric && k.hoop_q1 && xs[0] > 0.0) {
+      // Q1_tt = -a1 rho c g D_tt, g = tr(G) / 2, D_tt = u_r / r.
+      out.q_tt = scale1 * (r_sum / D) * (us[0] / xs[0]);
+    }
+    return out;
+  }
+};
+
+// Writes packed symmetric Q: (n_s, Geometry::stress_components).
+template <class Geometry, class Evaluator, class QOut>
+struct PackedViscosityKernel {
+  static constexpr int D = Geometry::dim;
+  Evaluator eval;
+  QOut q;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const PointViscosity<D> v = eval(i);
+    for (int a = 0; a < D; ++a)
+      for (int b = a; b < D; ++b) q(i, sym_index<D>(a, b)) = v.q(a, b);
+    if (Geometry::axisymmetric) q(i, 3) = v.q_tt;
+  }
+};
+
+// Writes the full tensor: (n_s, Geometry::gradient_components), Q_ab at
+// a * dim + b, and in rz Q_tt in column 4 (the layout of the MLS L).
+template <class Geometry, class Evaluator, class QOut>
+struct FullViscosityKernel {
+  static constexpr int D = Geometry::dim;
+  Evaluator eval;
+  QOut q;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const PointViscosity<D> v = eval(i);
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) q(i, a * D + b) = v.q(a, b);
+    if (Geometry::axisymmetric) q(i, D * D) = v.q_tt;
+  }
+};
+
+template <class Geometry, Q2Form F2, Q1Form F1, bool Full, class ExecSpace, class SX, class SU, class Rho, class C,
+          class VX, class VU, class Mem, class QOut>
+void launch_tensor_viscosity(const ExecSpace& space, const SX& sx, const SU& su, const Rho& rho, const C& c,
+                             const VX& vx, const VU& vu, const NeighborList<Mem>& nl,
+                             const ViscosityCoefficients& k, const QOut& q) {
+  using Evaluator = ViscosityEvaluator<Geometry, F2, F1, SX, SU, Rho, C, VX, VU, Mem>;
+  const Evaluator eval{sx, su, rho, c, vx, vu, nl, k};
+  const Kokkos::RangePolicy<ExecSpace> policy(space, 0, static_cast<int>(sx.extent(0)));
+  if constexpr (Full) {
+    Kokkos::parallel_for("hullpoint::tensor_viscosity_full", policy,
+                         FullViscosityKernel<Geometry, Evaluator, QOut>{eval, q});
+  } else {
+    Kokkos::parallel_for("hullpoint::tensor_viscosity", policy,
+                         PackedViscosityKernel<Geometry, Evaluator, QOut>{eval, q});
+  }
+}
+
+// The runtime forms chosen once, outside every loop.
+template <class Geometry, bool Full, class ExecSpace, class... Args>
+void dispatch_tensor_viscosity(Q2Form q2, Q1Form q1, const ExecSpace& space, const Args&... args) {
+  auto with_q1 = [&](auto f2) {
+    constexpr Q2Form F2 = decltype(f2)::value;
+    if (q1 == Q1Form::literal)
+      launch_tensor_viscosity<Geometry, F2, Q1Form::literal, Full>(space, args...);
+    else
+      launch_tensor_viscosity<Geometry, F2, Q1Form::symmetrized, Full>(space, args...);
+  };
+  switch (q2) {
+    case Q2Form::continuous: with_q1(std::integral_constant<Q2Form, Q2Form::continuous>{}); break;
+    case Q2Form::plain_sum: with_q1(std::integral_constant<Q2Form, Q2Form::plain_sum>{}); break;
+    default: with_q1(std::integral_constant<Q2Form, Q2Form::normalized>{}); break;
+  }
+}
+
+}  // namespace hullpoint::detail

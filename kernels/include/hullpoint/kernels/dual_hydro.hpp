@@ -1,0 +1,71 @@
+#pragma once
+// The state and parameters of the dual-particle Lagrangian scheme (METHOD.md
+// 1, 6): velocity points carry x and u, stress points the material state;
+// the two neighbor lists connect them. Materials are compile-time types:
+// an equation of state and a strength model copied by value into kernels.
+
+#include <hullpoint/core/geometry.hpp>
+#include <hullpoint/core/neighbor_list.hpp>
+#include <hullpoint/core/particle_flags.hpp>
+#include <hullpoint/core/particles.hpp>
+#include <hullpoint/kernels/interior_hull_params.hpp>
+#include <hullpoint/kernels/materials/j2_plasticity.hpp>
+#include <hullpoint/kernels/mls_weights.hpp>
+#include <hullpoint/kernels/viscosity_params.hpp>
+
+#include <cstdint>
+#include <type_traits>
+
+namespace hullpoint {
+
+// Eos: pressure(rho, e), sound_speed(rho, e); Strength: NoStrength (a fluid)
+// or J2Plasticity<Flow>.
+template <class Eos, class Strength = NoStrength>
+struct Material {
+  Eos eos;
+  Strength strength{};
+};
+
+template <class Strength>
+constexpr double shear_modulus(const Strength& s) {
+  if constexpr (std::is_same<Strength, NoStrength>::value) {
+    (void)s;
+    return 0.0;
+  } else {
+    return s.G;
+  }
+}
+
+struct DualHydroParams {
+  ViscosityParams viscosity{};
+  MlsParams mls{};
+  InteriorHullParams hull{};
+  double cfl = 0.8;          // (V9)
+  double growth_cap = 1.1;   // dt may grow by at most this factor per step
+  double dt_floor = 1e-9;    // us; a step below it stops the run (a collapsing step)
+  double dt_max = 1e300;     // us; an upper bound, e.g. for cold gas at rest where (V9) sets none
+  // First-step candidates: the other set's points within this many initial
+  // spacings (METHOD 2.1, kappa_0).
+  double initial_radius_factor = 3.0;
+  // Planes x_a = 0 that are symmetry planes (bits flags::symmetry(a)): the
+  // hull mirrors candidates across them; stress points flagged on them get
+  // u_a = 0 and no shear across the plane (METHOD 7).
+  std::uint32_t symmetry_planes = flags::none;
+};
+
+template <class Geometry, class Mem>
+struct DualHydroState {
+  using geometry = Geometry;
+  using memory_space = Mem;
+  static constexpr int dim = Geometry::dim;
+
+  StressPoints<Geometry::dim, Mem> stress;
+  VelocityPoints<Geometry::dim, Mem> velocity;
+  NeighborList<Mem> stress_to_vel;  // N(s) in the velocity points
+  NeighborList<Mem> vel_to_stress;  // N(v) in the stress points
+  double t = 0.0;
+  long steps = 0;
+  double dt_last = 0.0;  // the previous step, for the growth cap (0: none yet)
+};
+
+}  // namespace hullpoint

@@ -1,0 +1,315 @@
+#pragma once
+// One time step of the dual-particle Lagrangian scheme: the two-step
+// predictor-corrector (G13) with neighbors refreshed once at its start, the
+// time step (V9) with a growth cap, and the rate evaluation in the order of
+// METHOD.md 6.6:
+//   1. u_s: MLS intercept (M10), u_a = 0 on symmetry planes; stress points
+//      on a plane fit over their neighbours and the neighbours' mirror
+//      images (METHOD 2.5, detail/symmetry_mirrors.hpp), here and in 2., 4.
+//      and the time step
+//   2. L_s: MLS gradient through u_s (M8)
+//   3. p, c: equation of state (longitudinal c for solids)
+//   4. Q: tensor viscosity (V2, V5)
+//   5. Sigma = sigma - Q with the symmetry and free-surface conditions
+//   6. velocity points: rho_v (M6) and the divergence of Sigma (M5, M13)
+//   7. stress-point rates (G2, G4, G6)
+// The stepper owns its workspace; a failed step throws hullpoint::Error
+// naming the step, the particle and the quantity, and leaves the state of
+// the last good step untouched.
+
+#include <hullpoint/core/error.hpp>
+#include <hullpoint/core/kokkos_compat.hpp>
+#include <hullpoint/kernels/detail/dual_hydro_rates.hpp>
+#include <hullpoint/kernels/detail/state_checks.hpp>
+#include <hullpoint/kernels/detail/symmetry_mirrors.hpp>
+#include <hullpoint/kernels/dual_hydro.hpp>
+#include <hullpoint/kernels/dual_neighbors.hpp>
+#include <hullpoint/kernels/materials/radial_return.hpp>
+#include <hullpoint/kernels/mls_divergence.hpp>
+#include <hullpoint/kernels/mls_gradient.hpp>
+#include <hullpoint/kernels/tensor_viscosity.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <type_traits>
+
+namespace hullpoint {
+
+// Time derivatives of the evolved fields at one stage.
+template <int Dim, class Mem>
+struct DualRates {
+  VectorView<Mem> xv, uv;  // velocity points: dx/dt = u, du/dt = a
+  VectorView<Mem> xs;      // stress points: dx/dt = u_s
+  ScalarView<Mem> rho, e;
+  TensorView<Mem> S;
+
+  DualRates() = default;
+  DualRates(int n_s, int n_v, int nc, const std::string& label)
+      : xv(label + "::xv", n_v, Dim),
+        uv(label + "::uv", n_v, Dim),
+        xs(label + "::xs", n_s, Dim),
+        rho(label + "::rho", n_s),
+        e(label + "::e", n_s),
+        S(label + "::S", n_s, nc) {}
+};
+
+template <class Geometry, class Material, class ExecSpace>
+class DualHydroStepper {
+ public:
+  static constexpr int D = Geometry::dim;
+  static constexpr int nc = Geometry::stress_components;
+  static constexpr int ng = Geometry::gradient_components;
+  using Mem = typename ExecSpace::memory_space;
+  using State = DualHydroState<Geometry, Mem>;
+
+  DualHydroStepper(const ExecSpace& space, const State& state, const Material& material,
+                   const DualHydroParams& params)
+      : space_(space), material_(material), params_(params) {
+    const int n_s = state.stress.size(), n_v = state.velocity.size();
+    const std::string l = "hullpoint::dual_hydro";
+    u_s_ = VectorView<Mem>(l + "::u_s", n_s, D);
+    L_ = TensorView<Mem>(l + "::L", n_s, ng);
+    Q_ = TensorView<Mem>(l + "::Q", n_s, nc);
+    sigma_ = TensorView<Mem>(l + "::sigma", n_s, nc);
+    rho_v_ = TensorView<Mem>(l + "::rho_v", n_v, 1);
+    div_ = VectorView<Mem>(l + "::div", n_v, D);
+    status_s_ = Kokkos::View<std::uint32_t*, Mem>(l + "::status_s", n_s);
+    status_v_ = Kokkos::View<std::uint32_t*, Mem>(l + "::status_v", n_v);
+    r0_ = DualRates<D, Mem>(n_s, n_v, nc, l + "::rates0");
+    r1_ = DualRates<D, Mem>(n_s, n_v, nc, l + "::rates1");
+    y0_ = make_stress_points<Geometry, Mem>(n_s, l + "::stress0");
+    v0_ = VelocityPoints<D, Mem>(n_v, l + "::velocity0");
+    d_eps_ = ScalarView<Mem>(l + "::d_eps_p", n_s);
+    dT_ = ScalarView<Mem>(l + "::dT", n_s);
+  }
+
+  // Advances state by one step, at most to t_end; returns the step taken.
+  double step(State& state, double t_end) {
+    ScopedRegion region("hullpoint::dual_hydro_step");
+    const std::string at = "step " + std::to_string(state.steps + 1) + " (t = " + std::to_string(state.t) + " us)";
+    refresh_dual_neighbors(space_, state, params_);
+    save_start(state);
+    try {
+      evaluate_rates(state, r0_, at);
+      const double dt = time_step(state, t_end, at);
+      advance(state, dt, false);  // predictor: Y* = Y^n + dt R(Y^n)
+      evaluate_rates(state, r1_, at);
+      advance(state, dt, true);   // corrector: Y^n+1 = Y^n + dt/2 (R(Y^n) + R(Y*))
+      detail::require_valid_state<Geometry>(space_, state, at);
+      state.t = (t_end - state.t <= dt) ? t_end : state.t + dt;
+      state.steps += 1;
+      state.dt_last = dt;
+      return dt;
+    } catch (...) {
+      restore_start(state);  // the last good state stays, for its snapshot and restart file
+      throw;
+    }
+  }
+
+  // Rates of the current state (exposed for tests and diagnostics).
+  void evaluate_rates(const State& y, DualRates<D, Mem>& r, const std::string& at) {
+    const auto& s = y.stress;
+    const auto& v = y.velocity;
+    const int n_s = s.size(), n_v = v.size();
+    const MlsParams mls = params_.mls;
+    // Velocity neighbours of the stress points with the mirror images.
+    detail::build_symmetry_mirrors<D>(space_, y.stress_to_vel, s.flags, params_.symmetry_planes, n_v, mirrors_);
+    detail::update_symmetry_mirrors<D>(space_, mirrors_, v.x, v.u);
+    const auto& mx = mirrors_.x;
+    const auto& mu = mirrors_.u;
+    const auto& s2v = mirrors_.list;
+    // 1.-2. stress-point velocity and velocity gradient
+    mls_stress_point_velocity<Geometry>(space_, s.x, mx, mu, s2v, mls, u_s_, status_s_);
+    detail::require_fit(space_, status_s_, at, "stress point", "velocity intercept (M10)");
+    const auto u_s = u_s_;
+    const auto flags = s.flags;
+    Kokkos::parallel_for(
+        "hullpoint::dual_hydro::symmetry_velocity", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_s),
+        KOKKOS_LAMBDA(int i) { detail::symmetry_velocity<D>(flags, u_s, i); });
+    mls_velocity_gradient<Geometry>(space_, s.x, u_s_, mx, mu, s2v, mls, L_, status_s_);
+    detail::require_fit(space_, status_s_, at, "stress point", "velocity gradient (M8)");
+    // 3. equation of state
+    const auto material = material_;
+    const auto rho = s.rho, e = s.e, p = s.p, c = s.c;
+    const double G = shear_modulus(material.strength);
+    Kokkos::parallel_for(
+        "hullpoint::dual_hydro::eos", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_s), KOKKOS_LAMBDA(int i) {
+          p(i) = material.eos.pressure(rho(i), e(i));
+          const double cb = material.eos.sound_speed(rho(i), e(i));
+          c(i) = G > 0.0 ? math::sqrt(cb * cb + 4.0 * G / (3.0 * rho(i))) : cb;
+        });
+    // 4.-5. viscosity and the acting stress
+    tensor_viscosity<Geometry>(space_, s.x, u_s_, rho, c, mx, mu, s2v, params_.viscosity, Q_);
+    detail::require_finite_rows(space_, Q_, at, "stress point", "viscosity Q");
+    detail::require_finite(space_, s.p, at, "stress point", "pressure");
+    detail::require_finite(space_, s.c, at, "stress point", "sound speed");
+    detail::require_finite_rows(space_, L_, at, "stress point", "velocity gradient");
+    {
+      const auto S = s.S, Q = Q_, sigma = sigma_, sx = s.x, vx = v.x;
+      const auto off = y.stress_to_vel.offsets, idx = y.stress_to_vel.indices;
+      Kokkos::parallel_for(
+          "hullpoint::dual_hydro::acting_stress", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_s),
+          KOKKOS_LAMBDA(int i) {
+            detail::ActingStress<Geometry>::compute(i, p, S, Q, flags, sx, vx, off, idx, sigma);
+          });
+    }
+    // 6. velocity points: density and divergence of the acting stress
+    using Unmanaged2D = Kokkos::View<double**, Kokkos::LayoutLeft, Mem, Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
+    const Unmanaged2D rho_field(rho.data(), static_cast<std::size_t>(n_s), 1);
+    mls_interpolate<Geometry>(space_, v.x, s.x, rho_field, y.vel_to_stress, mls, rho_v_, status_v_);
+    detail::require_fit(space_, status_v_, at, "velocity point", "density interpolation (M6)");
+    mls_stress_divergence<Geometry>(space_, v.x, s.x, sigma_, y.vel_to_stress, mls, div_, status_v_);
+    detail::require_fit(space_, status_v_, at, "velocity point", "stress divergence (M5)");
+    {
+      // The intercept of a linear density field lies between its neighbors'
+      // values; clamping to that range keeps rho_v positive where the field
+      // is far from linear (a shock reaching the origin) without changing
+      // the linear-exact result.
+      const auto rho_v = rho_v_, div = div_, u = v.u, xv = r.xv, uv = r.uv;
+      const auto off = y.vel_to_stress.offsets, idx = y.vel_to_stress.indices;
+      Kokkos::parallel_for(
+          "hullpoint::dual_hydro::velocity_rates", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_v),
+          KOKKOS_LAMBDA(int i) {
+            double lo = 0.0, hi = 0.0;
+            for (int k = off(i); k < off(i + 1); ++k) {
+              const double rj = rho(idx(k));
+              lo = (k == off(i)) ? rj : math::min(lo, rj);
+              hi = (k == off(i)) ? rj : math::max(hi, rj);
+            }
+            rho_v(i, 0) = math::min(math::max(rho_v(i, 0), lo), hi);
+            for (int a = 0; a < D; ++a) {
+              xv(i, a) = u(i, a);
+              uv(i, a) = div(i, a) / rho_v(i, 0);
+            }
+          });
+    }
+    detail::require_positive(space_, Kokkos::subview(rho_v_, Kokkos::ALL, 0), at, "velocity point",
+                             "interpolated density");
+    // 7. stress-point rates
+    {
+      const auto L = L_, sigma = sigma_, S = s.S;
+      const auto xs = r.xs, drho = r.rho, de = r.e, dS = r.S;
+      Kokkos::parallel_for(
+          "hullpoint::dual_hydro::stress_rates", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_s),
+          KOKKOS_LAMBDA(int i) {
+            const auto Li = load_velocity_gradient<Geometry>(L, i);
+            double sig[nc];
+            for (int k = 0; k < nc; ++k) sig[k] = sigma(i, k);
+            for (int a = 0; a < D; ++a) xs(i, a) = u_s(i, a);
+            drho(i) = -rho(i) * velocity_divergence(Li);
+            de(i) = detail::stress_power<Geometry>(sig, Li) / rho(i);
+            store_stress<Geometry>(dS, i, deviatoric_rate<Geometry>(Li, load_stress<Geometry>(S, i), material.strength));
+          });
+    }
+  }
+
+  const TensorView<Mem>& viscosity() const { return Q_; }
+  const VectorView<Mem>& stress_point_velocity() const { return u_s_; }
+  const TensorView<Mem>& velocity_gradient() const { return L_; }
+
+  // The members below are public only because nvcc does not allow extended
+  // lambdas in private member functions; they are not part of the API.
+
+  // (V9) at the start state, capped in growth and clipped to t_end; call
+  // right after evaluate_rates of that state (it reuses u_s and the mirrors).
+  double time_step(const State& y, double t_end, const std::string& at) const {
+    double dt = viscous_time_step<Geometry>(space_, y.stress.x, u_s_, y.stress.c, mirrors_.x, mirrors_.u,
+                                            mirrors_.list, params_.viscosity, params_.cfl);
+    dt = std::min(dt, params_.dt_max);
+    if (y.dt_last > 0.0) dt = std::min(dt, params_.growth_cap * y.dt_last);
+    const double left = t_end - y.t;
+    if (!(dt >= params_.dt_floor) && !(left < params_.dt_floor))
+      throw Error(at + ": time step " + std::to_string(dt) + " us fell below the floor " +
+                  std::to_string(params_.dt_floor) + " us (dt_floor)");
+    return std::min(dt, left);
+  }
+
+  // Predictor Y^n + dt R0, or corrector Y^n + dt/2 (R0 + R1), from the
+  // saved start state; then the plastic return, where only the corrector
+  // accumulates plastic strain and heating (G13).
+  void advance(State& y, double dt, bool corrector) {
+    const auto xv0 = v0_.x, uv0 = v0_.u, xv = y.velocity.x, uv = y.velocity.u;
+    const auto axv = r0_.xv, auv = r0_.uv, bxv = r1_.xv, buv = r1_.uv;
+    Kokkos::parallel_for(
+        "hullpoint::dual_hydro::advance_velocity_points",
+        Kokkos::RangePolicy<ExecSpace>(space_, 0, y.velocity.size()), KOKKOS_LAMBDA(int i) {
+          for (int a = 0; a < D; ++a) {
+            xv(i, a) = xv0(i, a) + detail::heun_increment(dt, corrector, axv(i, a), bxv(i, a));
+            uv(i, a) = uv0(i, a) + detail::heun_increment(dt, corrector, auv(i, a), buv(i, a));
+          }
+        });
+    const auto s0 = y0_;
+    const auto s = y.stress;
+    const auto axs = r0_.xs, bxs = r1_.xs, arho = r0_.rho, brho = r1_.rho, ae = r0_.e, be = r1_.e, aS = r0_.S,
+               bS = r1_.S;
+    Kokkos::parallel_for(
+        "hullpoint::dual_hydro::advance_stress_points", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()),
+        KOKKOS_LAMBDA(int i) {
+          for (int a = 0; a < D; ++a) s.x(i, a) = s0.x(i, a) + detail::heun_increment(dt, corrector, axs(i, a), bxs(i, a));
+          s.rho(i) = s0.rho(i) + detail::heun_increment(dt, corrector, arho(i), brho(i));
+          s.e(i) = s0.e(i) + detail::heun_increment(dt, corrector, ae(i), be(i));
+          for (int k = 0; k < nc; ++k) s.S(i, k) = s0.S(i, k) + detail::heun_increment(dt, corrector, aS(i, k), bS(i, k));
+        });
+    if constexpr (!std::is_same_v<std::decay_t<decltype(material_.strength)>, NoStrength>) {
+      const auto material = material_;
+      const auto d_eps = d_eps_, dT = dT_, L = L_;
+      Kokkos::parallel_for(
+          "hullpoint::dual_hydro::plastic_return", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()),
+          KOKKOS_LAMBDA(int i) {
+            const double rate = equivalent_strain_rate(load_velocity_gradient<Geometry>(L, i));
+            const auto ret = radial_return<Geometry>(load_stress<Geometry>(s.S, i), s0.eps_p(i), s0.T(i), s.rho(i), dt,
+                                                     rate, material.strength);
+            store_stress<Geometry>(s.S, i, ret.S);
+            d_eps(i) = ret.d_eps_p;
+            dT(i) = ret.dT;
+          });
+      if (corrector) {
+        Kokkos::parallel_for(
+            "hullpoint::dual_hydro::plastic_accumulate", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()),
+            KOKKOS_LAMBDA(int i) {
+              s.eps_p(i) = s0.eps_p(i) + d_eps(i);
+              s.T(i) = s0.T(i) + dT(i);
+            });
+      }
+    }
+  }
+
+  void save_start(const State& y) {
+    Kokkos::deep_copy(space_, v0_.x, y.velocity.x);
+    Kokkos::deep_copy(space_, v0_.u, y.velocity.u);
+    Kokkos::deep_copy(space_, y0_.x, y.stress.x);
+    Kokkos::deep_copy(space_, y0_.rho, y.stress.rho);
+    Kokkos::deep_copy(space_, y0_.e, y.stress.e);
+    Kokkos::deep_copy(space_, y0_.S, y.stress.S);
+    Kokkos::deep_copy(space_, y0_.eps_p, y.stress.eps_p);
+    Kokkos::deep_copy(space_, y0_.T, y.stress.T);
+  }
+
+  void restore_start(State& y) {
+    Kokkos::deep_copy(space_, y.velocity.x, v0_.x);
+    Kokkos::deep_copy(space_, y.velocity.u, v0_.u);
+    Kokkos::deep_copy(space_, y.stress.x, y0_.x);
+    Kokkos::deep_copy(space_, y.stress.rho, y0_.rho);
+    Kokkos::deep_copy(space_, y.stress.e, y0_.e);
+    Kokkos::deep_copy(space_, y.stress.S, y0_.S);
+    Kokkos::deep_copy(space_, y.stress.eps_p, y0_.eps_p);
+    Kokkos::deep_copy(space_, y.stress.T, y0_.T);
+    space_.fence();
+  }
+
+ private:
+  ExecSpace space_;
+  Material material_;
+  DualHydroParams params_;
+  VectorView<Mem> u_s_, div_;
+  TensorView<Mem> L_, Q_, sigma_, rho_v_;
+  Kokkos::View<std::uint32_t*, Mem> status_s_, status_v_;
+  DualRates<D, Mem> r0_, r1_;
+  StressPoints<D, Mem> y0_;
+  VelocityPoints<D, Mem> v0_;
+  ScalarView<Mem> d_eps_, dT_;
+  detail::SymmetryMirrors<Mem> mirrors_;
+};
+
+}  // namespace hullpoint

@@ -1,0 +1,75 @@
+#pragma once
+// Tensor artificial viscosity Q = Q1 + Q2 at stress points over their
+// velocity neighbours (METHOD.md 5.2, 5.3, 5.7), positive in compression and
+// entering the momentum and energy equations as sigma - Q.
+//
+//   x_ij = x_v - x_s,  u_ij = u_v - u_s   (u_s: the stress point's
+//                                          interpolated velocity, METHOD 4.3)
+//   Q2 (V2 / Variant B / Variant C, ViscosityParams::q2), over pairs with
+//      x_ij . u_ij < -eps_s |x_ij| |u_ij|
+//   Q1 = -a1 rho c sum_j n_ij (x) u_ij  (V4, literal) or its symmetric part
+//      (V5, the default), over every neighbour, no switch, no normalisation
+//   rz: Q is built from in-plane vectors, Q_tt = 0, unless hoop_q1 adds
+//      Q1_tt = -a1 rho c g u_r / r with g = tr(G) / 2 (0 where r <= 0).
+//
+// Pairs with x_ij = 0 (coincident points) contribute nothing. A stress point
+// with no neighbours gets Q = 0.
+//
+// Also here (their own headers): viscous_dissipation (-Q:D per stress point)
+// and viscous_time_step (the (V9) limit with the kinematic cap).
+
+#include <hullpoint/core/error.hpp>
+#include <hullpoint/core/geometry.hpp>
+#include <hullpoint/core/kokkos_compat.hpp>
+#include <hullpoint/core/neighbor_list.hpp>
+#include <hullpoint/core/views.hpp>
+#include <hullpoint/kernels/detail/tensor_viscosity_impl.hpp>
+#include <hullpoint/kernels/detail/viscosity_inputs.hpp>
+#include <hullpoint/kernels/viscosity_params.hpp>
+#include <hullpoint/kernels/viscous_dissipation.hpp>
+#include <hullpoint/kernels/viscous_time_step.hpp>
+
+#include <string>
+#include <type_traits>
+
+namespace hullpoint {
+
+// Packed symmetric Q, (n_s, Geometry::stress_components) in the Voigt order
+// of geometry.hpp: xx, yy, xy | rr, zz, rz, tt | xx, yy, zz, yz, xz, xy.
+// Throws hullpoint::Error for params.q1 == Q1Form::literal, which is not
+// symmetric: use tensor_viscosity_full for it.
+template <class Geometry, class ExecSpace, class SX, class SU, class Rho, class C, class VX, class VU, class Mem,
+          class QOut>
+void tensor_viscosity(const ExecSpace& space, const SX& stress_x, const SU& stress_u, const Rho& rho,
+                      const C& sound_speed, const VX& vel_x, const VU& vel_u, const NeighborList<Mem>& stress_to_vel,
+                      const ViscosityParams& params, const QOut& Q) {
+  ScopedRegion region("hullpoint::tensor_viscosity");
+  const std::string what = "tensor_viscosity";
+  detail::check_tensor_viscosity_args<Geometry, ExecSpace>(stress_x, stress_u, rho, sound_speed, vel_x, vel_u,
+                                                          stress_to_vel, params, Q, Geometry::stress_components,
+                                                          what);
+  if (params.q1 == Q1Form::literal)
+    throw Error(what + ": Q1Form::literal is not symmetric and has no packed form; call tensor_viscosity_full");
+  detail::dispatch_tensor_viscosity<Geometry, false>(params.q2, params.q1, space, stress_x, stress_u, rho,
+                                                     sound_speed, vel_x, vel_u, stress_to_vel,
+                                                     detail::ViscosityCoefficients::from(params), Q);
+}
+
+// Full Q, (n_s, Geometry::gradient_components): Q_ab at a * dim + b (the
+// layout of the MLS velocity gradient L), in rz Q_tt in column 4. Any Q1Form;
+// with Q1Form::literal the antisymmetric part is -a1 rho c skew(G L^T).
+template <class Geometry, class ExecSpace, class SX, class SU, class Rho, class C, class VX, class VU, class Mem,
+          class QOut>
+void tensor_viscosity_full(const ExecSpace& space, const SX& stress_x, const SU& stress_u, const Rho& rho,
+                           const C& sound_speed, const VX& vel_x, const VU& vel_u,
+                           const NeighborList<Mem>& stress_to_vel, const ViscosityParams& params, const QOut& Q) {
+  ScopedRegion region("hullpoint::tensor_viscosity_full");
+  detail::check_tensor_viscosity_args<Geometry, ExecSpace>(stress_x, stress_u, rho, sound_speed, vel_x, vel_u,
+                                                          stress_to_vel, params, Q, Geometry::gradient_components,
+                                                          "tensor_viscosity_full");
+  detail::dispatch_tensor_viscosity<Geometry, true>(params.q2, params.q1, space, stress_x, stress_u, rho,
+                                                    sound_speed, vel_x, vel_u, stress_to_vel,
+                                                    detail::ViscosityCoefficients::from(params), Q);
+}
+
+}  // namespace hullpoint

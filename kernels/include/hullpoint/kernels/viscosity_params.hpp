@@ -1,0 +1,59 @@
+#pragma once
+// Parameters of the tensor artificial viscosity Q = Q1 + Q2 (METHOD.md
+// section 5), shared by tensor_viscosity, viscous_dissipation and
+// viscous_time_step. Units cm, g, us.
+
+#include <limits>
+
+namespace hullpoint {
+
+// Second-order (quadratic) part, METHOD 5.2. Every form uses the switch
+//   pair approaching  <=>  x_ij . u_ij < -switch_tolerance |x_ij| |u_ij|.
+enum class Q2Form {
+  // (V2), the default: a2 rho sum w u(x)u / sum w over approaching pairs,
+  // w = (x.u)^4 / |x|^4 = |u|^4 cos^4; 0 when no pair approaches. Jumps when
+  // a single neighbour starts to approach (it takes the whole average).
+  normalized,
+  // Variant B: a2 rho sum_approaching w u(x)u / (sum_all |u|^4 + eps_u^4).
+  // Same as (V2) when every pair approaches head-on; continuous.
+  continuous,
+  // Variant C: a2 rho sum_approaching cos^4 u(x)u. Continuous, but scales
+  // with the neighbour count; 1-D calibration a2 = 2 <-> von Neumann-Richtmyer 1.
+  plain_sum,
+};
+
+// First-order (linear) part, METHOD 5.3, no switch, no normalisation.
+enum class Q1Form {
+  // (V5), the default: -a1 rho c sum sym(n (x) u); zero for rigid rotation on
+  // isotropic neighbourhoods.
+  symmetrized,
+  // (V4): -a1 rho c sum n_a u_b, not symmetric (-a1 rho c G L^T for a linear
+  // field). Only tensor_viscosity_full can write it.
+  literal,
+};
+
+struct ViscosityParams {
+  double a1 = 0.75;  // first-order coefficient
+  double a2 = 4.0;   // second-order coefficient ((V2): 4 <-> VNR 1 in 1-D)
+  Q2Form q2 = Q2Form::normalized;
+  Q1Form q1 = Q1Form::symmetrized;
+  // eps_s of the approach switch, relative (dimensionless): round-off in rigid
+  // rotation gives x.u ~ 1e-16 |x||u| with random sign.
+  double switch_tolerance = 1e-8;
+  // eps_u of Variant B, ABSOLUTE, in velocity units (cm/us). It only guards
+  // the denominator sum_all |u|^4 against 0 and underflow; Variant B is
+  // continuous without it (its numerator is bounded by |u|^6). At the default
+  // 1e-12 cm/us (1e-8 m/s) it changes Q2 by a relative 1e-48 at 1 cm/us.
+  double velocity_floor = 1e-12;
+  // Axisymmetric only: add the hoop term Q1_tt = -a1 rho c g D_tt (METHOD
+  // 5.7) with D_tt = u_r / r of the stress point and g = tr(G) / 2,
+  // G = sum_j r_ij n_ij (x) n_ij (g = sqrt(2) Delta on the staggered square).
+  // Off by default: Q_tt = 0.
+  bool hoop_q1 = false;
+};
+
+// What viscous_time_step returns when no stress point constrains the step
+// (no neighbours, or c = 0 and nothing moves): the largest double, never NaN.
+constexpr double unlimited_time_step = std::numeric_limits<double>::max();
+
+}  // namespace hullpoint

@@ -1,0 +1,20 @@
+# Verification: programs run end to end and their files read by outside
+# tools. noh_output: snapshots, XDMF sidecars and series, profile.csv and
+# profile.png of hullpoint-noh, read back with h5py (skipped when
+# /usr/bin/python3 has no h5py).
+if(HULLPOINT_ENABLE_HDF5)
+  add_executable(noh_output_writer noh_output_writer.cpp ${PROJECT_SOURCE_DIR}/apps/noh/noh_output.cpp)
+  target_link_libraries(noh_output_writer PRIVATE hullpoint::io)
+  target_include_directories(noh_output_writer PRIVATE ${PROJECT_SOURCE_DIR}/apps/noh)
+  hullpoint_warnings(noh_output_writer)
+  set(_noh_out ${CMAKE_CURRENT_BINARY_DIR}/noh_output)
+  set(_noh_plot ${PROJECT_SOURCE_DIR}/apps/noh/plot_profile.py)
+  add_test(NAME noh_output_write COMMAND noh_output_writer ${_noh_out} ${_noh_plot})
+  add_test(NAME noh_output_h5py
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_noh_output.py ${_noh_out} ${_noh_plot})
+  set_tests_properties(noh_output_write PROPERTIES FIXTURES_SETUP noh_output)
+  set_tests_properties(noh_output_h5py PROPERTIES FIXTURES_REQUIRED noh_output SKIP_RETURN_CODE 77)
+  if(HULLPOINT_HAS_CUDA)
+    set_tests_properties(noh_output_write noh_output_h5py PROPERTIES DISABLED TRUE)  # Kokkos needs a GPU to start
+  endif()
+endif()
