@@ -6,7 +6,8 @@ add_executable(hullpoint-bench
   core_math.cpp
   mls.cpp
   tensor_viscosity.cpp
-  interior_hull.cpp)
+  interior_hull.cpp
+  noh_step.cpp)
 find_package(Qhull REQUIRED)
 target_link_libraries(hullpoint-bench PRIVATE hullpoint::hullpoint benchmark::benchmark Eigen3::Eigen)
 target_link_libraries(hullpoint-bench PRIVATE Qhull::qhull_r)
@@ -20,11 +21,14 @@ set(HULLPOINT_BENCH_FAMILIES
   sym_eigen eigen_sym_eigen spd_solve eigen_spd_solve
   mls_gradient mls_divergence eigen_mls_gradient eigen_mls_divergence
   tensor_viscosity
-  interior_hull qhull_per_particle qhull_delaunay)
+  interior_hull qhull_per_particle qhull_delaunay
+  noh_step)
 if(HULLPOINT_ENABLE_TESTS AND NOT HULLPOINT_HAS_CUDA)
   foreach(_family IN LISTS HULLPOINT_BENCH_FAMILIES)
     add_test(NAME bench_smoke.${_family}
              COMMAND hullpoint-bench --hullpoint_smoke --benchmark_min_time=0.001 "--benchmark_filter=^${_family}(/|$)")
-    set_tests_properties(bench_smoke.${_family} PROPERTIES FAIL_REGULAR_EXPRESSION "Failed to match any benchmarks")
+    # SkipWithError prints ERROR OCCURRED and still exits 0.
+    set_tests_properties(bench_smoke.${_family} PROPERTIES
+                         FAIL_REGULAR_EXPRESSION "Failed to match any benchmarks;ERROR OCCURRED")
   endforeach()
 endif()

@@ -6,14 +6,15 @@
 #   bench/gpu-check.sh [--dry-run] [--build DIR] [--out DIR] [--configure]
 #                      [--bench-filter REGEX] [--pack DIR] [--link-source]
 #
-#   --build DIR         CUDA build folder (default build/cuda), or a folder made by --pack
+#   --build DIR         CUDA build folder (default build/cuda), or a folder or .tar.gz made by --pack
 #   --out DIR           logs, JUnit XML, bench.json, device.txt (default $OUT, else gpu-check-out)
 #   --configure         first configure and build DIR with the cuda preset (needs nvcc,
 #                       the CUDA Kokkos of cmake/provision.sh and the build dependencies)
 #   --bench-filter RE   --benchmark_filter for hullpoint-bench (default: every benchmark)
 #   --pack DIR          copy only what runs (test binaries, hullpoint-bench and the shared
 #                       libraries that a bare CUDA machine lacks) into DIR, then stop;
-#                       `--build DIR` runs from that copy (small enough to carry)
+#                       DIR ending in .tar.gz: a tarball of that (~25 MB instead of ~80 MB);
+#                       `--build DIR` runs from either
 #   --link-source       when the source folder the build was configured in is gone (a copy of
 #                       the tree elsewhere), symlink it to this checkout: test_io reads decks there
 #   --dry-run           print what would run, run nothing, exit 0
@@ -60,6 +61,15 @@ build_timeout=${GPU_CHECK_BUILD_TIMEOUT:-3000}
 abspath() { case "$1" in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
 build=$(abspath "$build")
 out=$(abspath "$out")
+case "$build" in
+  *.tar.gz)  # a --pack tarball: unpack it beside nothing that comes back in $OUT
+    [ -f "$build" ] || { echo "gpu-check: no $build" >&2; exit 1; }
+    unpacked=$(mktemp -d "${TMPDIR:-/tmp}/gpu-check-pack.XXXXXX")
+    trap 'rm -rf "$unpacked"' EXIT
+    tar -xzf "$build" -C "$unpacked"
+    build="$unpacked"
+    ;;
+esac
 say() { echo "gpu-check: $*"; }
 show() { printf '  %s\n' "$*"; }  # a command as --dry-run lists it
 
@@ -111,9 +121,11 @@ nonsystem_libs() {  # nonsystem_libs BINARY...
 # ------------------------------------------------------------------ pack
 if [ -n "$pack" ]; then
   pack=$(abspath "$pack")
+  tarball=""
+  case "$pack" in *.tar.gz) tarball="$pack"; pack="${pack%.tar.gz}" ;; esac
   all=("${tests[@]}"); [ -n "$bench" ] && all+=("$bench")
   if [ "$dry_run" = 1 ]; then
-    say "would copy into $pack:"
+    say "would copy into $pack${tarball:+ and pack it into $tarball}:"
     for f in "${all[@]}"; do show "${f#"$build"/}"; done
     nonsystem_libs "${all[@]}" | while read -r name path; do show "lib/$name (from $path)"; done
     exit 0
@@ -132,6 +144,11 @@ if [ -n "$pack" ]; then
   src=$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$build/CMakeCache.txt" 2>/dev/null || true)
   [ -n "$src" ] || src=$(cat "$build/source-dir" 2>/dev/null || true)
   echo "$src" > "$pack/source-dir"
+  if [ -n "$tarball" ]; then
+    tar -czf "$tarball.partial" -C "$pack" . && mv "$tarball.partial" "$tarball"
+    rm -rf "$pack"
+    pack="$tarball"
+  fi
   say "packed $(du -sh "$pack" | cut -f1) into $pack; run there: bench/gpu-check.sh --build $pack"
   exit 0
 fi

@@ -10,14 +10,10 @@ namespace noh_app {
 using hullpoint::io::Deck;
 
 const std::vector<std::string>& deck_keys() {
-  static const std::vector<std::string> keys = {
-      "problem.geometry",       "problem.title",
-      "mesh.spacing",           "mesh.extent",
-      "gas.gamma",              "gas.rho0",          "gas.inflow_speed",
-      "viscosity.a1",           "viscosity.a2",      "viscosity.q1_form", "viscosity.q2_form",
-      "neighbors.blend",
-      "time.cfl",               "time.t_end",        "time.growth_cap",   "time.dt_initial", "time.max_steps",
-      "output.snapshot_interval", "output.restart_interval"};
+  static const std::vector<std::string> keys = hullpoint::app::with_hydro_deck_keys(
+      {"problem.geometry", "problem.title", "mesh.spacing", "mesh.extent", "gas.gamma", "gas.rho0",
+       "gas.inflow_speed", "time.t_end", "time.dt_initial", "time.max_steps", "output.snapshot_interval",
+       "output.restart_interval"});
   return keys;
 }
 
@@ -62,17 +58,8 @@ Config read_config(const Deck& deck) {
   c.setup.rho0 = io::require_positive(deck, "gas.rho0");
   c.setup.inflow_speed = io::require_positive(deck, "gas.inflow_speed");
 
-  c.a1 = io::require_nonnegative(deck, "viscosity.a1");
-  c.a2 = io::require_nonnegative(deck, "viscosity.a2");
-  c.q1_form = io::require_one_of(deck, "viscosity.q1_form", {"symmetrized", "literal"}, c.q1_form);
-  c.q2_form = io::require_one_of(deck, "viscosity.q2_form", {"normalized", "continuous", "plain_sum"}, c.q2_form);
-
-  c.blend = io::require_in_range(deck, "neighbors.blend", 0.0, 1.0, c.blend);
-
-  c.cfl = io::require_in_range(deck, "time.cfl", 0.0, 1.0);
-  if (!(c.cfl > 0.0)) deck.fail("time.cfl", "must be in (0, 1]");
+  c.hydro = hullpoint::app::read_hydro_deck(deck, c.hydro);
   c.t_end = io::require_positive(deck, "time.t_end");
-  c.growth_cap = io::require_at_least(deck, "time.growth_cap", 1.0);
   c.dt_initial = io::require_positive(deck, "time.dt_initial", 0.0);
   c.max_steps = io::require_positive_integer(deck, "time.max_steps", c.max_steps);
 

@@ -8,11 +8,9 @@
 //   [mesh]      spacing  > 0 (cm)                                required
 //               extent   > 0 (cm), a whole number (>= 2) of spacings
 //   [gas]       gamma > 1, rho0 > 0 (g/cm^3), inflow_speed > 0 (cm/us)   required
-//   [viscosity] a1 >= 0, a2 >= 0                                 required
-//               q1_form = "symmetrized" | "literal"              optional ("symmetrized")
-//               q2_form = "normalized" | "continuous" | "plain_sum"   optional ("normalized")
-//   [neighbors] blend in [0, 1]                                  optional (0.75)
-//   [time]      cfl in (0, 1], t_end > 0 (us), growth_cap >= 1   required
+//   [viscosity], [stabilization], [neighbors], [time] cfl and growth_cap:
+//               apps/common/hydro_deck.hpp (hourglass defaults 0: off)
+//   [time]      t_end > 0 (us)                                   required
 //               dt_initial > 0 (us)                              optional (automatic)
 //               max_steps > 0                                    optional (10000000)
 //   [output]    snapshot_interval >= 0 (us; 0: first and last only)   required
@@ -21,6 +19,8 @@
 // geometry: "rz" runs the spherical Noh in the (r, z) quadrant
 // (Axisymmetric2D), "cylindrical" the cylindrical Noh in an x-y quadrant
 // (Planar2D), "spherical" the spherical Noh in a 3D octant (Cartesian3D).
+
+#include "hydro_deck.hpp"
 
 #include <hullpoint/io/deck.hpp>
 #include <hullpoint/kernels/problems/noh_exact.hpp>
@@ -41,14 +41,8 @@ struct Config {
   Geometry geometry = Geometry::rz;
   std::string geometry_key = "rz";  // as the deck spells it
   hullpoint::noh::Setup setup;      // [mesh] and [gas]
-  double a1 = 0.75;
-  double a2 = 4.0;
-  std::string q1_form = "symmetrized";
-  std::string q2_form = "normalized";
-  double blend = 0.75;
-  double cfl = 0.8;
+  hullpoint::app::HydroDeck hydro;  // [viscosity], [stabilization], [neighbors], time.cfl, time.growth_cap
   double t_end = 60.0;
-  double growth_cap = 1.1;
   double dt_initial = 0.0;  // 0: automatic
   std::int64_t max_steps = 10000000;
   double snapshot_interval = 0.0;

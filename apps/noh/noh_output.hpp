@@ -7,6 +7,8 @@
 #include <hullpoint/kernels/problems/noh_exact.hpp>
 #include <hullpoint/kernels/problems/noh_metrics.hpp>
 
+#include "plot_script.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,15 +19,10 @@ namespace noh_app {
 void write_profile_csv(const std::filesystem::path& path, const hullpoint::noh::Profile& profile,
                        const hullpoint::noh::Exact& exact, double t, const std::vector<std::string>& axes);
 
-struct PlotOutcome {
-  bool written = false;
-  std::string message;  // what happened, for the log
-};
-
 // Runs `python script --profile CSV --out PNG --title TITLE --k K --gamma G
 // --rho0 R --u0 U --time T`; says so and writes nothing when the
 // interpreter or matplotlib is missing, or when the script fails.
-PlotOutcome plot_profile(const std::filesystem::path& script, const std::filesystem::path& csv,
+hullpoint::app::PlotOutcome plot_profile(const std::filesystem::path& script, const std::filesystem::path& csv,
                          const std::filesystem::path& png, const std::string& title,
                          const hullpoint::noh::Exact& exact, double t,
                          const std::filesystem::path& python = "/usr/bin/python3");

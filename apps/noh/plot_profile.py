@@ -18,6 +18,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from save_figure import save_figure  # noqa: E402
+
 
 def exact(k, gamma, rho0, u0, t, radius):
     """(density, pressure, energy, velocity) at one radius; a point on the
@@ -80,14 +83,7 @@ def main():
     fig.suptitle(f"{a.title}, t = {a.time:g} $\\mu$s (exact shock at R = {rs:g} cm)")
     fig.tight_layout()
 
-    out_dir = os.path.dirname(os.path.abspath(a.out))
-    tmp = os.path.join(out_dir, "." + os.path.basename(a.out) + f".partial.{os.getpid()}.png")
-    try:
-        fig.savefig(tmp, dpi=120)
-        os.replace(tmp, a.out)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+    save_figure(fig, a.out)
 
 
 if __name__ == "__main__":

@@ -138,9 +138,9 @@ TEST_CASE("the hullpoint-noh schema accepts a full deck and names each bad key",
   CHECK(good.geometry == noh_app::Geometry::rz);
   CHECK(good.setup.spacing == 2.0);
   CHECK(good.setup.gamma == 5.0 / 3.0);  // the deck's 1.6666666666666667 is the double nearest 5/3
-  CHECK(good.a2 == 4.0);
-  CHECK(good.q2_form == "normalized");
-  CHECK(good.blend == 0.75);
+  CHECK(good.hydro.a2 == 4.0);
+  CHECK(good.hydro.q2_form == "normalized");
+  CHECK(good.hydro.blend == 0.75);
   CHECK(good.dt_initial == 0.0);
   CHECK(good.exact().k == 3);
   CHECK(good.exact().post_shock_density() == Approx(64.0).epsilon(1e-14));
@@ -195,10 +195,10 @@ TEST_CASE("every shipped Noh deck is valid and runs the case it names", "[io][de
     CHECK(c.t_end == e.t_end);
     // The paper's parameters in every deck (METHOD.md 8.2).
     CHECK(c.setup.gamma == 5.0 / 3.0);
-    CHECK(c.a1 == 0.75);
-    CHECK(c.a2 == 4.0);
-    CHECK(c.cfl == 0.8);
-    CHECK(c.growth_cap == 1.1);
+    CHECK(c.hydro.a1 == 0.75);
+    CHECK(c.hydro.a2 == 4.0);
+    CHECK(c.hydro.cfl == 0.8);
+    CHECK(c.hydro.growth_cap == 1.1);
     CHECK(c.snapshot_interval > 0.0);
     CHECK(c.restart_interval > 0.0);
     // The gas inside 1.5 r_s at t_end started inside the domain.

@@ -343,6 +343,11 @@ void uniform_strain(double sign) {
     const double q2 = eps > 0 ? a2 * rho * eps * eps * delta * delta / 4 : 0.0;
     check_all<Geometry>(compute_q<Geometry, Space>(ps, p, false), false, ps.ns(), scaled_identity(d, q1 + q2),
                         rel_tol * (std::abs(q1) + q2), q1);
+    // Both hoop terms: uniform compression is isotropic, Q = (q1 + q2) I
+    // including Q_tt (h^2 = Delta^2 / 4 on the staggered square).
+    p.hoop_q2 = true;
+    check_all<Geometry>(compute_q<Geometry, Space>(ps, p, false), false, ps.ns(), scaled_identity(d, q1 + q2),
+                        rel_tol * (std::abs(q1) + q2), q1 + q2);
   }
 }
 

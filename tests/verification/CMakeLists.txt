@@ -3,9 +3,10 @@
 # profile.png of hullpoint-noh, read back with h5py (skipped when
 # /usr/bin/python3 has no h5py).
 if(HULLPOINT_ENABLE_HDF5)
-  add_executable(noh_output_writer noh_output_writer.cpp ${PROJECT_SOURCE_DIR}/apps/noh/noh_output.cpp)
+  add_executable(noh_output_writer noh_output_writer.cpp ${PROJECT_SOURCE_DIR}/apps/noh/noh_output.cpp
+                 ${PROJECT_SOURCE_DIR}/apps/common/plot_script.cpp)
   target_link_libraries(noh_output_writer PRIVATE hullpoint::io)
-  target_include_directories(noh_output_writer PRIVATE ${PROJECT_SOURCE_DIR}/apps/noh)
+  target_include_directories(noh_output_writer PRIVATE ${PROJECT_SOURCE_DIR}/apps/noh ${PROJECT_SOURCE_DIR}/apps/common)
   hullpoint_warnings(noh_output_writer)
   set(_noh_out ${CMAKE_CURRENT_BINARY_DIR}/noh_output)
   set(_noh_plot ${PROJECT_SOURCE_DIR}/apps/noh/plot_profile.py)
@@ -17,4 +18,25 @@ if(HULLPOINT_ENABLE_HDF5)
   if(HULLPOINT_HAS_CUDA)
     set_tests_properties(noh_output_write noh_output_h5py PROPERTIES DISABLED TRUE)  # Kokkos needs a GPU to start
   endif()
+endif()
+# hullpoint-taylor end to end on short runs of its decks: deck errors (exit
+# 2, nothing written), the outputs and invariants of a few steps in rz and
+# 3D, and restart equivalence byte for byte.
+if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
+  foreach(_case bad_deck short_run deck_3d restart)
+    add_test(NAME taylor_app_${_case}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_taylor_app.py $<TARGET_FILE:hullpoint-taylor>
+              ${PROJECT_SOURCE_DIR}/apps/taylor ${CMAKE_CURRENT_BINARY_DIR}/taylor_app ${_case})
+  endforeach()
+endif()
+# hullpoint-noh against the exact solution (issue 7): the cylindrical
+# paper-size case within the issue's tolerances, the L1 error falling from
+# the rz paper case to its 2x refinement, and restart equivalence.
+if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
+  foreach(_case cylindrical refinement restart)
+    add_test(NAME noh_app_${_case}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_noh_app.py $<TARGET_FILE:hullpoint-noh>
+              ${PROJECT_SOURCE_DIR}/apps/noh ${CMAKE_CURRENT_BINARY_DIR}/noh_app ${_case})
+  endforeach()
+  set_tests_properties(noh_app_refinement PROPERTIES TIMEOUT 1200)
 endif()

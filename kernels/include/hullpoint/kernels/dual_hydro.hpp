@@ -36,8 +36,22 @@ constexpr double shear_modulus(const Strength& s) {
   }
 }
 
+// Hourglass damping (detail/hourglass_damping.hpp): the residual r_sj of
+// each stress point's linear velocity fit at its neighbours is the pattern
+// that neither sigma nor Q resists (METHOD.md 4.5). Forces against it, at
+// the rate nu = (linear c + quadratic |r|) / l (l: mean neighbour distance),
+// carry no net momentum, leave linear fields alone and heat the stress point
+// by exactly the work they do. Zero for both turns the damping off; the
+// default, linear = 1, is what the Noh runs need to stay stable to 60 us
+// (without it velocity points pair up behind the shock and dt collapses).
+struct HourglassParams {
+  double linear = 1.0;
+  double quadratic = 0.0;
+};
+
 struct DualHydroParams {
   ViscosityParams viscosity{};
+  HourglassParams hourglass{};
   MlsParams mls{};
   InteriorHullParams hull{};
   double cfl = 0.8;          // (V9)
@@ -51,6 +65,14 @@ struct DualHydroParams {
   // hull mirrors candidates across them; stress points flagged on them get
   // u_a = 0 and no shear across the plane (METHOD 7).
   std::uint32_t symmetry_planes = flags::none;
+  // Free-surface stress points get velocity neighbours for an affine fit
+  // (InteriorHullParams::affine_target_flags): u_s is the intercept of the
+  // unconstrained fit (M10), which needs dim + 1 affinely independent
+  // points, and a surface's first layer alone (all at one depth) leaves the
+  // surface unable to strain along its normal. Needed by a solid's free
+  // surface (the Taylor rod); off for the Noh gas, whose cold outer layer
+  // it destabilises.
+  bool free_surface_affine = false;
 };
 
 template <class Geometry, class Mem>

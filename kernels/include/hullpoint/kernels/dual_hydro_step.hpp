@@ -11,7 +11,10 @@
 //   3. p, c: equation of state (longitudinal c for solids)
 //   4. Q: tensor viscosity (V2, V5)
 //   5. Sigma = sigma - Q with the symmetry and free-surface conditions
-//   6. velocity points: rho_v (M6) and the divergence of Sigma (M5, M13)
+//   6. velocity points: rho_v (M6) and the divergence of Sigma (M5, M13),
+//      plus the hourglass damping from the residuals of the fits of 1.-2.
+//      (HourglassParams, detail/hourglass_damping.hpp), whose work heats
+//      the stress points in 7.
 //   7. stress-point rates (G2, G4, G6)
 // The stepper owns its workspace; a failed step throws hullpoint::Error
 // naming the step, the particle and the quantity, and leaves the state of
@@ -20,6 +23,7 @@
 #include <hullpoint/core/error.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/kernels/detail/dual_hydro_rates.hpp>
+#include <hullpoint/kernels/detail/hourglass_damping.hpp>
 #include <hullpoint/kernels/detail/state_checks.hpp>
 #include <hullpoint/kernels/detail/symmetry_mirrors.hpp>
 #include <hullpoint/kernels/dual_hydro.hpp>
@@ -139,6 +143,12 @@ class DualHydroStepper {
           const double cb = material.eos.sound_speed(rho(i), e(i));
           c(i) = G > 0.0 ? math::sqrt(cb * cb + 4.0 * G / (3.0 * rho(i))) : cb;
         });
+    // Hourglass damping from the residuals of the fits of 1.-2.
+    const bool hourglass = params_.hourglass.linear > 0.0 || params_.hourglass.quadratic > 0.0;
+    if (hourglass) {
+      detail::build_hourglass_transpose(space_, mirrors_, hg_);
+      detail::hourglass_forces<D>(space_, s.x, u_s_, L_, c, s.mass, mirrors_, mls, params_.hourglass, hg_);
+    }
     // 4.-5. viscosity and the acting stress
     tensor_viscosity<Geometry>(space_, s.x, u_s_, rho, c, mx, mu, s2v, params_.viscosity, Q_);
     detail::require_finite_rows(space_, Q_, at, "stress point", "viscosity Q");
@@ -184,12 +194,14 @@ class DualHydroStepper {
             }
           });
     }
+    if (hourglass) detail::add_hourglass_acceleration<D>(space_, mirrors_, hg_, v.mass, r.uv);
     detail::require_positive(space_, Kokkos::subview(rho_v_, Kokkos::ALL, 0), at, "velocity point",
                              "interpolated density");
     // 7. stress-point rates
     {
       const auto L = L_, sigma = sigma_, S = s.S;
       const auto xs = r.xs, drho = r.rho, de = r.e, dS = r.S;
+      const auto heat = hg_.heat;
       Kokkos::parallel_for(
           "hullpoint::dual_hydro::stress_rates", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_s),
           KOKKOS_LAMBDA(int i) {
@@ -198,7 +210,7 @@ class DualHydroStepper {
             for (int k = 0; k < nc; ++k) sig[k] = sigma(i, k);
             for (int a = 0; a < D; ++a) xs(i, a) = u_s(i, a);
             drho(i) = -rho(i) * velocity_divergence(Li);
-            de(i) = detail::stress_power<Geometry>(sig, Li) / rho(i);
+            de(i) = detail::stress_power<Geometry>(sig, Li) / rho(i) + (hourglass ? heat(i) : 0.0);
             store_stress<Geometry>(dS, i, deviatoric_rate<Geometry>(Li, load_stress<Geometry>(S, i), material.strength));
           });
     }
@@ -303,6 +315,7 @@ class DualHydroStepper {
   Material material_;
   DualHydroParams params_;
   VectorView<Mem> u_s_, div_;
+  detail::HourglassWork<Mem> hg_;
   TensorView<Mem> L_, Q_, sigma_, rho_v_;
   Kokkos::View<std::uint32_t*, Mem> status_s_, status_v_;
   DualRates<D, Mem> r0_, r1_;

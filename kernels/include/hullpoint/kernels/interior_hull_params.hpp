@@ -41,6 +41,14 @@ struct InteriorHullParams {
   double symmetry_distance_factor = 2.0;  // a symmetry plane applies when it passes within this many l_i
   RankRequirement rank = RankRequirement::linear;  // affine for velocity-point targets (stress divergence)
   double max_condition = 1e8;          // kappa_max of METHOD 2.6
+  // Targets whose InteriorHullInputs::target_flags hold any of these bits
+  // are checked for RankRequirement::affine with kappa_max
+  // affine_target_max_condition instead: a free-surface stress point whose
+  // hull keeps one layer (all at one depth) has a gradient (linear rank) but
+  // no intercept, and an intercept extrapolated through a nearly flat set
+  // amplifies the velocity noise by ~sqrt(kappa).
+  std::uint32_t affine_target_flags = 0u;
+  double affine_target_max_condition = 1e4;
 };
 
 // Optional per-call Views; an empty View means absent.

@@ -3,7 +3,9 @@
 // stress-point neighbours (METHOD.md 4.1, 4.3, 4.6): the unconstrained linear
 // fit in centred form, since nothing is known at the velocity point itself.
 // Status bits as in mls_gradient.hpp; the fit needs dim + 1 affinely
-// independent usable neighbours. Outputs never hold NaN.
+// independent usable neighbours. A target whose neighbours all coincide with
+// it takes their mean as its intercept (METHOD.md 2.8), with a zero gradient.
+// Outputs never hold NaN.
 
 #include <hullpoint/core/geometry.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>

@@ -2,7 +2,8 @@
 // MLS velocity gradients (METHOD.md 4.2, 4.3, 4.6). Geometry is one of
 // Planar2D, Axisymmetric2D, Cartesian3D; L is written as
 // L(i, a * dim + b) = du_a/dx_b, and for Axisymmetric2D L(i, 4) = u_r / r
-// (the hoop rate D_tt), with the on-axis limit L_rr (M12).
+// (the hoop rate D_tt), with the on-axis limit L_rr (M12) where
+// |r| <= coincident_tolerance * (largest neighbour distance).
 //
 // Every call overwrites status(i) with neighbor_status bits:
 //   too_few     fewer usable neighbours than the fit needs (dim for a fit

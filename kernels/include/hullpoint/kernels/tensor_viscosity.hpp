@@ -10,7 +10,9 @@
 //   Q1 = -a1 rho c sum_j n_ij (x) u_ij  (V4, literal) or its symmetric part
 //      (V5, the default), over every neighbour, no switch, no normalisation
 //   rz: Q is built from in-plane vectors, Q_tt = 0, unless hoop_q1 adds
-//      Q1_tt = -a1 rho c g u_r / r with g = tr(G) / 2 (0 where r <= 0).
+//      Q1_tt = -a1 rho c g u_r / r with g = tr(G) / 2 and hoop_q2 adds
+//      Q2_tt = a2 rho h^2 (u_r / r)^2 in hoop compression (h^2 = mean |x|^2 / 2);
+//      with either on, points on the axis (r <= 0) take Q_tt = Q_rr.
 //
 // Pairs with x_ij = 0 (coincident points) contribute nothing. A stress point
 // with no neighbours gets Q = 0.

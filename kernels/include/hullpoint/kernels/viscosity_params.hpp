@@ -50,6 +50,13 @@ struct ViscosityParams {
   // G = sum_j r_ij n_ij (x) n_ij (g = sqrt(2) Delta on the staggered square).
   // Off by default: Q_tt = 0.
   bool hoop_q1 = false;
+  // Axisymmetric only: add Q2_tt = a2 rho h^2 D_tt^2 where D_tt < 0, with
+  // h^2 = mean_j |x_ij|^2 / 2 (the in-plane (V2) diagonal under uniform
+  // compression: Delta^2 / 4 on the staggered square). Without a hoop Q the
+  // in-plane Q_rr meets Q_tt = 0 in the hoop term (Sigma_rr - Sigma_tt) / r
+  // of (M13), a force toward the axis that grows like 1 / r. With either
+  // hoop term on, a point on the axis takes Q_tt = Q_rr. Off by default.
+  bool hoop_q2 = false;
 };
 
 // What viscous_time_step returns when no stress point constrains the step

@@ -307,7 +307,12 @@ struct SelectInteriorHull {
     }
 
     // Rank check and fallback (METHOD 2.6): nearest remaining candidates first.
-    if (params.rank != RankRequirement::none) {
+    // Targets flagged affine_target_flags need dim + 1 affinely independent
+    // neighbours and a better-conditioned set (InteriorHullParams).
+    const bool affine_target = has_flags && (target_flags(i) & params.affine_target_flags);
+    const RankRequirement rank = affine_target ? RankRequirement::affine : params.rank;
+    const double max_condition = affine_target ? params.affine_target_max_condition : params.max_condition;
+    if (rank != RankRequirement::none) {
       for (int s = 0; s < n; ++s) w.group[s] = w.use[s] ? w.set.rep[w.hp[s]] : -1;
       int nd = 0;
       for (int t = 0; t < w.set.n; ++t) {
@@ -315,8 +320,8 @@ struct SelectInteriorHull {
         if (w.set.source[p] >= 0) w.by_distance[nd++] = w.set.source[p];
       }
       bool enough = false;
-      const int added = rank_fallback<Dim>(w.x, w.by_distance, nd, w.r, w.group, w.sel, n, active, xi, params.rank,
-                                           params.max_condition, params.tolerance, w.keep, enough);
+      const int added = rank_fallback<Dim>(w.x, w.by_distance, nd, w.r, w.group, w.sel, n, active, xi, rank,
+                                           max_condition, params.tolerance, w.keep, enough);
       if (added > 0) st |= fallback_used;
       if (!enough) st |= too_few;
     }

@@ -51,15 +51,32 @@ struct StressDivergenceKernel {
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
     constexpr int D = Geometry::dim;
     constexpr int NC = Geometry::stress_components;
-    double g[NC][D], c[NC];
-    const FitInfo info = centred_fit_at<D, NC>(i, tx, sx, offsets, indices, -1, params, stress, 0, NC, g, c);
-    std::uint32_t st = info.status;
     Vec<D> d = Vec<D>::zero();
-    if (!(st & neighbor_status::not_finite)) {
-      d = divergence_from_fit<Geometry>(g, c, tx(i, 0), params.coincident_tolerance * info.ell);
-      if (!all_finite(d)) {
-        d = Vec<D>::zero();
-        st |= neighbor_status::not_finite;
+    std::uint32_t st = 0;
+    bool done = false;
+    if constexpr (!Geometry::axisymmetric) {  // no intercepts needed: contract the shape functions
+      if (params.weight != MlsWeight::kernel) {
+        const auto h = make_unscaled<D>(i, tx, sx, offsets, indices, -1, params);
+        double ell = 0.0;
+        done = params.weight == MlsWeight::inverse_square
+                   ? divergence_unscaled<D, NC, true>(h, stress, params.max_condition, d, st, ell)
+                   : divergence_unscaled<D, NC, false>(h, stress, params.max_condition, d, st, ell);
+        if (done && (st & neighbor_status::not_finite)) d = Vec<D>::zero();
+      }
+    }
+    if (!done) {
+      double g[NC][D], c[NC];
+      const FitInfo info =
+          Geometry::axisymmetric
+              ? centred_fit_at<D, NC>(i, tx, sx, offsets, indices, -1, params, stress, 0, NC, g, c)
+              : centred_fit_at_cold<D, NC>(i, tx, sx, offsets, indices, -1, params, stress, 0, NC, g, c);
+      st = info.status;
+      if (!(st & neighbor_status::not_finite)) {
+        d = divergence_from_fit<Geometry>(g, c, tx(i, 0), params.coincident_tolerance * info.ell);
+        if (!all_finite(d)) {
+          d = Vec<D>::zero();
+          st |= neighbor_status::not_finite;
+        }
       }
     }
     for (int a = 0; a < D; ++a) div(i, a) = d[a];

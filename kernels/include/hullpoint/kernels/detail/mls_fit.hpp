@@ -1,11 +1,12 @@
 #pragma once
-// Per-particle MLS fits in registers (METHOD.md 4.1-4.5), shared by the
-// gradient, divergence and interpolation kernels. One thread owns one target
+// Per-particle MLS fits in registers (METHOD.md 4.1-4.5): the general path,
+// used for every weight, and shared helpers. One thread owns one target
 // particle and walks its CSR neighbours a few times (positions stay in cache)
 // instead of storing them: the neighbour count has no compile-time bound.
+// W0 and W1 normally take the fused walks of mls_unscaled_fit.hpp instead.
 //
-// All fits run in coordinates scaled by the largest neighbour distance ell,
-// y_j = (x_j - x_i) / ell, so |y_j| <= 1 and the fit matrices are O(1)
+// Here the fits run in coordinates scaled by the largest neighbour distance
+// ell, y_j = (x_j - x_i) / ell, so |y_j| <= 1 and the fit matrices are O(1)
 // whatever the units. Weights only matter up to a common factor, so W1 in
 // scaled coordinates is W1.
 
@@ -66,6 +67,35 @@ KOKKOS_FORCEINLINE_FUNCTION Mat<3> mls_inverse(const Mat<3>& A, double max_condi
   return sym_pseudo_inverse(A, 1.0 / max_condition, rank);
 }
 
+// A x, always inlined: the core operator* is only an inline hint, which GCC
+// declines in large kernels, and a call in the per-neighbour loop costs more
+// than the product.
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION Vec<D> mat_vec(const Mat<D>& A, const Vec<D>& x) {
+  Vec<D> y;
+  for (int r = 0; r < D; ++r) {
+    y[r] = 0.0;
+    for (int c = 0; c < D; ++c) y[r] += A(r, c) * x[c];
+  }
+  return y;
+}
+
+// A += w d d^T on the upper triangle only (the per-neighbour sums of the
+// walks); mirror_upper() completes the matrix once the walk is done.
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION void add_upper_outer(Mat<D>& A, double w, const Vec<D>& d) {
+  for (int r = 0; r < D; ++r) {
+    const double wr = w * d[r];
+    for (int c = r; c < D; ++c) A(r, c) += wr * d[c];
+  }
+}
+
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION void mirror_upper(Mat<D>& A) {
+  for (int r = 1; r < D; ++r)
+    for (int c = 0; c < r; ++c) A(r, c) = A(c, r);
+}
+
 template <int D, class X>
 KOKKOS_FORCEINLINE_FUNCTION Vec<D> load_point(const X& x, int i) {
   Vec<D> v;
@@ -101,7 +131,7 @@ struct MlsStencil {
   // f(j, y, w) for every neighbour that enters the fits (not coincident,
   // w > 0); returns how many were skipped as coincident.
   template <class F>
-  KOKKOS_FORCEINLINE_FUNCTION int visit(F&& f) const {
+  KOKKOS_INLINE_FUNCTION int visit(F&& f) const {
     int coincident = 0;
     for (int k = begin; k < end; ++k) {
       const int j = indices(k);
@@ -123,7 +153,7 @@ struct MlsStencil {
 
   // f(j) for every neighbour that visit() skips as coincident.
   template <class F>
-  KOKKOS_FORCEINLINE_FUNCTION void visit_coincident(F&& f) const {
+  KOKKOS_INLINE_FUNCTION void visit_coincident(F&& f) const {
     for (int k = begin; k < end; ++k) {
       const int j = indices(k);
       if (j == self) continue;
@@ -136,7 +166,7 @@ struct MlsStencil {
 };
 
 template <int D, class TargetX, class SourceX, class Offsets, class Indices>
-KOKKOS_FORCEINLINE_FUNCTION MlsStencil<D, SourceX, Indices> make_stencil(int i, const TargetX& tx, const SourceX& sx,
+KOKKOS_INLINE_FUNCTION MlsStencil<D, SourceX, Indices> make_stencil(int i, const TargetX& tx, const SourceX& sx,
                                                                     const Offsets& offsets, const Indices& indices,
                                                                     int self, const MlsParams& p) {
   MlsStencil<D, SourceX, Indices> s{sx, indices, load_point<D>(tx, i)};
@@ -183,7 +213,7 @@ KOKKOS_FORCEINLINE_FUNCTION std::uint32_t fit_status(int used, int needed, int c
 // Gradient fit through the target's own value (M7-M9), K field components:
 // g_kb = d f_k / d x_b from min sum_j w_j |f_j - f_i - g (x_j - x_i)|^2.
 template <int D, int K, class Stencil, class SourceF>
-KOKKOS_FORCEINLINE_FUNCTION std::uint32_t constrained_gradient(const Stencil& s, const SourceF& f, const double (&fi)[K],
+KOKKOS_INLINE_FUNCTION std::uint32_t constrained_gradient(const Stencil& s, const SourceF& f, const double (&fi)[K],
                                                           double max_condition, double (&g)[K][D]) {
   Mat<D> B = Mat<D>::zero();
   Vec<D> R[K];
@@ -217,7 +247,7 @@ KOKKOS_FORCEINLINE_FUNCTION std::uint32_t constrained_gradient(const Stencil& s,
 // With no usable neighbour the intercept is the mean of coincident
 // neighbours' values if there are any (METHOD.md 2.8), else 0.
 template <int D, int K, class Stencil, class SourceF>
-KOKKOS_FORCEINLINE_FUNCTION std::uint32_t centred_fit(const Stencil& s, const SourceF& f, int k0, int kc,
+KOKKOS_INLINE_FUNCTION std::uint32_t centred_fit(const Stencil& s, const SourceF& f, int k0, int kc,
                                                  double max_condition, double (&g)[K][D], double (&c)[K]) {
   for (int k = 0; k < K; ++k) {
     c[k] = 0.0;

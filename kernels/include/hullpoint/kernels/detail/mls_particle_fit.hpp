@@ -8,12 +8,45 @@
 
 #include <cstdint>
 
+// Keeps the rare general path out of the hot kernels: inlined, it bloats
+// them until the compiler stops inlining the small Vec/Mat helpers.
+#if defined(__CUDACC__) || defined(__HIPCC__)
+#define HULLPOINT_MLS_NOINLINE __noinline__
+#elif defined(__GNUC__)
+#define HULLPOINT_MLS_NOINLINE __attribute__((noinline))
+#else
+#define HULLPOINT_MLS_NOINLINE
+#endif
+
 namespace hullpoint::detail {
 
 struct FitInfo {
   std::uint32_t status;  // neighbor_status bits; outputs are zero when not_finite is set
   double ell;            // largest neighbour distance (axis tests use it)
 };
+
+// The general scaled path (mls_fit.hpp), out of line.
+template <int D, int K, class TX, class SX, class Offsets, class Indices, class SF>
+HULLPOINT_MLS_NOINLINE KOKKOS_FUNCTION FitInfo general_constrained_fit(int i, const TX& tx, const SX& sx,
+                                                                      const Offsets& offsets, const Indices& indices,
+                                                                      int self, const MlsParams& p, const SF& f,
+                                                                      const double (&fi)[K], double (&g)[K][D]) {
+  const auto s = make_stencil<D>(i, tx, sx, offsets, indices, self, p);
+  std::uint32_t st = s.status;
+  if (!(st & neighbor_status::not_finite)) st |= constrained_gradient<D, K>(s, f, fi, p.max_condition, g);
+  return {st, s.ell};
+}
+
+template <int D, int K, class TX, class SX, class Offsets, class Indices, class SF>
+HULLPOINT_MLS_NOINLINE KOKKOS_FUNCTION FitInfo general_centred_fit(int i, const TX& tx, const SX& sx,
+                                                                  const Offsets& offsets, const Indices& indices,
+                                                                  int self, const MlsParams& p, const SF& f, int k0,
+                                                                  int kc, double (&g)[K][D], double (&c)[K]) {
+  const auto s = make_stencil<D>(i, tx, sx, offsets, indices, self, p);
+  std::uint32_t st = s.status;
+  if (!(st & neighbor_status::not_finite)) st |= centred_fit<D, K>(s, f, k0, kc, p.max_condition, g, c);
+  return {st, s.ell};
+}
 
 // (M7-M9): gradients g of K source fields f through the target's values fi.
 template <int D, int K, class TX, class SX, class Offsets, class Indices, class SF>
@@ -36,10 +69,7 @@ KOKKOS_FORCEINLINE_FUNCTION FitInfo constrained_fit_at(int i, const TX& tx, cons
       return {st, ell};
     }
   }
-  const auto s = make_stencil<D>(i, tx, sx, offsets, indices, self, p);
-  std::uint32_t st = s.status;
-  if (!(st & neighbor_status::not_finite)) st |= constrained_gradient<D, K>(s, f, fi, p.max_condition, g);
-  return {st, s.ell};
+  return general_constrained_fit<D, K>(i, tx, sx, offsets, indices, self, p, f, fi, g);
 }
 
 // (M4-M6): gradients g and intercepts c of source field components
@@ -68,10 +98,16 @@ KOKKOS_FORCEINLINE_FUNCTION FitInfo centred_fit_at(int i, const TX& tx, const SX
       return {st, ell};
     }
   }
-  const auto s = make_stencil<D>(i, tx, sx, offsets, indices, self, p);
-  std::uint32_t st = s.status;
-  if (!(st & neighbor_status::not_finite)) st |= centred_fit<D, K>(s, f, k0, kc, p.max_condition, g, c);
-  return {st, s.ell};
+  return general_centred_fit<D, K>(i, tx, sx, offsets, indices, self, p, f, k0, kc, g, c);
+}
+
+// centred_fit_at out of line, for kernels where it is the rare path.
+template <int D, int K, class TX, class SX, class Offsets, class Indices, class SF>
+HULLPOINT_MLS_NOINLINE KOKKOS_FUNCTION FitInfo centred_fit_at_cold(int i, const TX& tx, const SX& sx,
+                                                                  const Offsets& offsets, const Indices& indices,
+                                                                  int self, const MlsParams& p, const SF& f, int k0,
+                                                                  int kc, double (&g)[K][D], double (&c)[K]) {
+  return centred_fit_at<D, K>(i, tx, sx, offsets, indices, self, p, f, k0, kc, g, c);
 }
 
 }  // namespace hullpoint::detail

@@ -1,9 +1,11 @@
 #pragma once
 // Fused fits for the weights that need no length scale, W0 and W1: the
 // general path (mls_fit.hpp) first walks the neighbours for the largest
-// distance ell, then fits in y = x / ell. Here the fit accumulates in
-// physical offsets d = x_j - x_i and the largest distance comes out of the
-// same walk, which saves one or two passes over the neighbours:
+// distance ell, then fits in y = x / ell. Here the fits accumulate in
+// physical offsets (x_j - x_i for the weights and the fit through the own
+// value, x_j - x_0 from the first neighbour for the centred moments) and the
+// largest distance comes out of the same walk, which saves one or two passes
+// over the neighbours:
 //   W1: w d d^T = n n^T is already O(1), exactly the scaled matrix;
 //   W0: the sums are divided by ell^2 afterwards, which is the same scaling.
 // Coincident neighbours can only be recognised once ell is known, so when
@@ -11,6 +13,7 @@
 // and the caller takes the general path, which excludes and flags it.
 // Results agree with the general path to round-off.
 
+#include <hullpoint/core/sym_tensor.hpp>
 #include <hullpoint/kernels/detail/mls_fit.hpp>
 
 #include <cstdint>
@@ -57,6 +60,51 @@ struct UnscaledNeighborhood {
     }
     return used == 0 || min2 > tol2 * max2;
   }
+
+  // Walks again after a walk() that returned true, without its checks:
+  // f(j, x_j, w) for every neighbour.
+  template <bool InverseSquare, class F>
+  KOKKOS_FORCEINLINE_FUNCTION void revisit(F&& f) const {
+    for (int k = begin; k < end; ++k) {
+      const int j = indices(k);
+      if (j == self) continue;
+      const Vec<D> xj = load_point<D>(sx, j);
+      f(j, xj, InverseSquare ? 1.0 / norm2(xj - xi) : 1.0);
+    }
+  }
+};
+
+// Weighted moments of the positions about the first neighbour x_0 (see
+// centred_fit_unscaled): raw sums during a walk, centred by centre().
+template <int D>
+struct CentredMoments {
+  double W = 0.0;
+  Vec<D> x0 = Vec<D>::zero(), dbar = Vec<D>::zero();  // dbar: mean of x_j - x_0 once centred
+  Mat<D> C = Mat<D>::zero();
+  int first = -1;  // source index of x_0
+
+  // Adds neighbour j at xj with weight w; returns xj - x0.
+  KOKKOS_FORCEINLINE_FUNCTION Vec<D> add(int j, const Vec<D>& xj, double w) {
+    if (first < 0) {
+      x0 = xj;
+      first = j;
+    }
+    const Vec<D> d = xj - x0;
+    W += w;
+    dbar += w * d;
+    add_upper_outer(C, w, d);
+    return d;
+  }
+
+  // C = S - W dbar dbar^T. False where that cancellation costs too much
+  // (W |dbar|^2 > 8 tr C, or not finite): the sums about the means are then
+  // to be taken in a second walk.
+  KOKKOS_FORCEINLINE_FUNCTION bool centre() {
+    mirror_upper(C);
+    dbar *= 1.0 / W;
+    add_outer(C, -W, dbar, dbar);
+    return W * norm2(dbar) <= 8.0 * trace(C);
+  }
 };
 
 template <int D, class TargetX, class SourceX, class Offsets, class Indices>
@@ -82,7 +130,7 @@ KOKKOS_FORCEINLINE_FUNCTION bool constrained_gradient_unscaled(const Hood& h, co
   std::uint32_t st = 0;
   const bool ok = h.template walk<InverseSquare>(
       [&](int j, const Vec<D>& d, double w) {
-        add_outer(B, w, d, d);
+        add_upper_outer(B, w, d);
         for (int k = 0; k < K; ++k) R[k] += (w * (f(j, k) - fi[k])) * d;
       },
       max2, used, st);
@@ -91,6 +139,7 @@ KOKKOS_FORCEINLINE_FUNCTION bool constrained_gradient_unscaled(const Hood& h, co
     return true;
   }
   if (!ok) return false;
+  mirror_upper(B);
   ell = math::sqrt(max2);
   if (!InverseSquare && max2 > 0.0) {
     const double s = 1.0 / max2;
@@ -101,7 +150,7 @@ KOKKOS_FORCEINLINE_FUNCTION bool constrained_gradient_unscaled(const Hood& h, co
   const Mat<D> Binv = mls_inverse(B, max_condition, rank);
   bool finite = true;
   for (int k = 0; k < K; ++k) {
-    const Vec<D> gk = Binv * R[k];
+    const Vec<D> gk = mat_vec(Binv, R[k]);
     for (int b = 0; b < D; ++b) {
       g[k][b] = gk[b];
       finite = finite && math::isfinite(gk[b]);
@@ -126,28 +175,21 @@ template <int D, int K, bool InverseSquare, class Hood, class SourceF>
 KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const SourceF& f, int k0, int kc,
                                                  double max_condition, double (&g)[K][D], double (&c)[K],
                                                  std::uint32_t& status, double& ell) {
-  double W = 0.0, max2 = 0.0;
-  Vec<D> x0 = Vec<D>::zero(), dbar = Vec<D>::zero();
-  Mat<D> C = Mat<D>::zero();
+  double max2 = 0.0;
+  CentredMoments<D> m;
   double fref[K], F[K];
   Vec<D> R[K];
   for (int k = 0; k < K; ++k) {
     fref[k] = F[k] = 0.0;
     R[k] = Vec<D>::zero();
   }
-  int used = 0, seen = 0;
+  int used = 0;
   std::uint32_t st = 0;
   const bool ok = h.template walk<InverseSquare>(
       [&](int j, const Vec<D>&, double w) {
-        const Vec<D> xj = load_point<D>(h.sx, j);
-        if (seen++ == 0) {
-          x0 = xj;
+        if (m.first < 0)
           for (int k = 0; k < kc; ++k) fref[k] = f(j, k0 + k);
-        }
-        const Vec<D> d = xj - x0;
-        W += w;
-        dbar += w * d;
-        add_outer(C, w, d, d);
+        const Vec<D> d = m.add(j, load_point<D>(h.sx, j), w);
         for (int k = 0; k < kc; ++k) {
           const double df = w * (f(j, k0 + k) - fref[k]);
           F[k] += df;
@@ -162,24 +204,23 @@ KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const Sourc
   if (!ok) return false;
   if (used == 0) return false;  // the general path handles the empty case
   ell = math::sqrt(max2);
-  dbar *= 1.0 / W;
-  add_outer(C, -W, dbar, dbar);
+  const bool one_walk = m.centre();
+  const double W = m.W;
+  const Vec<D> x0 = m.x0, dbar = m.dbar;
+  Mat<D> C = m.C;
   for (int k = 0; k < kc; ++k) R[k] -= F[k] * dbar;
-  if (!(W * norm2(dbar) <= 8.0 * trace(C))) {
+  if (!one_walk) {
     // About the means, so the centroid's round-off cancels to first order.
     double fbar[K];
     for (int k = 0; k < K; ++k) fbar[k] = fref[k] + F[k] / W;
     C = Mat<D>::zero();
     for (int k = 0; k < kc; ++k) R[k] = Vec<D>::zero();
-    for (int q = h.begin; q < h.end; ++q) {  // indices and distances were checked by the walk
-      const int j = h.indices(q);
-      if (j == h.self) continue;
-      const Vec<D> xj = load_point<D>(h.sx, j);
-      const double w = InverseSquare ? 1.0 / norm2(xj - h.xi) : 1.0;
+    h.template revisit<InverseSquare>([&](int j, const Vec<D>& xj, double w) {
       const Vec<D> e = (xj - x0) - dbar;
-      add_outer(C, w, e, e);
+      add_upper_outer(C, w, e);
       for (int k = 0; k < kc; ++k) R[k] += (w * (f(j, k0 + k) - fbar[k])) * e;
-    }
+    });
+    mirror_upper(C);
   }
   if (!InverseSquare && max2 > 0.0) {  // both by ell^2: g = C^-1 R is unchanged
     const double s = 1.0 / max2;
@@ -195,7 +236,7 @@ KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const Sourc
     for (int b = 0; b < D; ++b) g[k][b] = 0.0;
   }
   for (int k = 0; k < kc; ++k) {
-    const Vec<D> gk = Cinv * R[k];
+    const Vec<D> gk = mat_vec(Cinv, R[k]);
     c[k] = fref[k] + F[k] / W - dot(gk, centroid);
     finite = finite && math::isfinite(c[k]);
     for (int b = 0; b < D; ++b) {
@@ -208,6 +249,55 @@ KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const Sourc
       c[k] = 0.0;
       for (int b = 0; b < D; ++b) g[k][b] = 0.0;
     }
+  status = finite ? fit_status(used, D + 1, 0, rank, D) : neighbor_status::not_finite;
+  return true;
+}
+
+// Divergence of a packed symmetric tensor field (M5) without fitting each
+// component: one walk over the positions gives C, then the shape functions
+// Phi_j = w_j C^-1 (x_j - xbar) are contracted with the tensors,
+// div_a = sum_j sum_b Phi_jb (sigma_ab,j - sigma_ab,ref) (sum_j Phi_j = 0),
+// which keeps D accumulators instead of a gradient per component. The
+// reference is the first neighbour's tensor. Declines (returns false) where
+// centred_fit_unscaled would need its second walk, and on coincident
+// neighbours.
+template <int D, int NC, bool InverseSquare, class Hood, class SourceF>
+KOKKOS_FORCEINLINE_FUNCTION bool divergence_unscaled(const Hood& h, const SourceF& sigma, double max_condition,
+                                                     Vec<D>& div, std::uint32_t& status, double& ell) {
+  double max2 = 0.0;
+  CentredMoments<D> m;
+  int used = 0;
+  std::uint32_t st = 0;
+  const bool ok = h.template walk<InverseSquare>(
+      [&](int j, const Vec<D>&, double w) { m.add(j, load_point<D>(h.sx, j), w); }, max2, used, st);
+  if (st) {
+    status = st;
+    return true;
+  }
+  if (!ok || used == 0) return false;
+  ell = math::sqrt(max2);
+  if (!m.centre()) return false;
+  // W0: invert C / ell^2 and scale Phi back, as the fits do.
+  const double s = (!InverseSquare && max2 > 0.0) ? 1.0 / max2 : 1.0;
+  Mat<D> C = m.C;
+  C *= s;
+  int rank = 0;
+  const Mat<D> Cinv = mls_inverse(C, max_condition, rank);
+  double ref[NC];
+  for (int k = 0; k < NC; ++k) ref[k] = sigma(m.first, k);
+  div = Vec<D>::zero();
+  const Vec<D> x0 = m.x0, dbar = m.dbar;
+  h.template revisit<InverseSquare>([&](int j, const Vec<D>& xj, double wj) {
+    const double w = wj * s;
+    const Vec<D> phi = mat_vec(Cinv, (xj - x0) - dbar);
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) {
+        const int k = sym_index<D>(a, b);
+        div[a] += w * phi[b] * (sigma(j, k) - ref[k]);
+      }
+  });
+  const bool finite = all_finite(div);
+  if (!finite) div = Vec<D>::zero();
   status = finite ? fit_status(used, D + 1, 0, rank, D) : neighbor_status::not_finite;
   return true;
 }

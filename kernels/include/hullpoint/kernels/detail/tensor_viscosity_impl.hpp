@@ -21,10 +21,12 @@ struct ViscosityCoefficients {
   double switch_tol2;  // eps_s^2
   double floor4;       // eps_u^4
   bool hoop_q1;
+  bool hoop_q2;
 
   static ViscosityCoefficients from(const ViscosityParams& p) {
     const double f2 = p.velocity_floor * p.velocity_floor;
-    return ViscosityCoefficients{p.a1, p.a2, p.switch_tolerance * p.switch_tolerance, f2 * f2, p.hoop_q1};
+    return ViscosityCoefficients{p.a1,    p.a2,     p.switch_tolerance * p.switch_tolerance, f2 * f2,
+                                 p.hoop_q1, p.hoop_q2};
   }
 };
 
@@ -66,6 +68,8 @@ struct ViscosityEvaluator {
     double w_sum = 0.0;   // (V2) denominator
     double u4_sum = 0.0;  // Variant B denominator
     double r_sum = 0.0;   // tr G, for the hoop length scale
+    double xx_sum = 0.0;  // sum |x|^2 over the n_dir neighbours with a direction
+    int n_dir = 0;
 
     const int end = nl.offsets(i + 1);
     // (V2) is a weighted mean, so its weights may be scaled freely: measured
@@ -96,6 +100,8 @@ struct ViscosityEvaluator {
       if (!(xx > 0.0)) continue;  // coincident points have no direction
       const double r = math::sqrt(xx), inv_r = 1.0 / r;
       r_sum += r;
+      xx_sum += xx;
+      ++n_dir;
       for (int a = 0; a < D; ++a)
         for (int b = 0; b < D; ++b) m1[a][b] += inv_r * x[a] * u[b];
       if (approaching(xu, xx, uu, k.switch_tol2)) {
@@ -136,9 +142,17 @@ struct ViscosityEvaluator {
         out.q(a, b) = q2 + scale1 * q1;
       }
     out.q_tt = 0.0;
-    if (Geometry::axisymmetric && k.hoop_q1 && xs[0] > 0.0) {
-      // Q1_tt = -a1 rho c g D_tt, g = tr(G) / 2, D_tt = u_r / r.
-      out.q_tt = scale1 * (r_sum / D) * (us[0] / xs[0]);
+    if (Geometry::axisymmetric && (k.hoop_q1 || k.hoop_q2)) {
+      if (xs[0] > 0.0) {
+        const double d_tt = us[0] / xs[0];
+        // Q1_tt = -a1 rho c g D_tt, g = tr(G) / 2.
+        if (k.hoop_q1) out.q_tt += scale1 * (r_sum / D) * d_tt;
+        // Q2_tt = a2 rho h^2 D_tt^2 in hoop compression, h^2 = mean |x|^2 / 2:
+        // under uniform compression it equals the in-plane diagonal of (V2).
+        if (k.hoop_q2 && d_tt < 0.0 && n_dir > 0) out.q_tt += k.a2 * rho_i * (xx_sum / (D * n_dir)) * d_tt * d_tt;
+      } else {
+        out.q_tt = out.q(0, 0);  // on the axis the hoop and radial directions are alike
+      }
     }
     return out;
   }

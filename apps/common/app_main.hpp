@@ -1,0 +1,54 @@
+#pragma once
+// The main of a simulation app and its closing status:
+//   int main(int argc, char* argv[]) {
+//     return hullpoint::app::app_main("hullpoint-x", "x-out", argc, argv, read_config, run);
+//   }
+// Arguments and the whole deck come first, so a bad one costs no Kokkos
+// start and writes nothing (exit_bad_input, the message names the key);
+// then Kokkos, the output folder and run(config, options).
+
+#include "app_options.hpp"
+
+#include <hullpoint/core/error.hpp>
+
+#include <Kokkos_Core.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+
+namespace hullpoint::app {
+
+template <class ReadConfig, class Run>
+int app_main(const char* app, const std::filesystem::path& default_out, int argc, char* argv[],
+             ReadConfig&& read_config, Run&& run) {
+  const auto opt = parse_app_options(app, default_out, argc, argv);
+  decltype(read_config(opt.deck)) cfg;
+  try {
+    cfg = read_config(opt.deck);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return exit_bad_input;
+  }
+  Kokkos::ScopeGuard kokkos(argc, argv);
+  try {
+    std::filesystem::create_directories(opt.out);
+    return run(cfg, opt);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", app, e.what());
+    return 1;
+  }
+}
+
+// 0 without a failure; otherwise prints it with where the run stopped and
+// where its last good state is, and returns exit_run_failed.
+inline int run_status(const char* app, const std::string& failure, double t, double t_end,
+                      const std::filesystem::path& last_restart) {
+  if (failure.empty()) return 0;
+  std::fprintf(stderr, "%s: %s\n%s: stopped at t = %g of %g us; the last good state is in %s\n", app,
+               failure.c_str(), app, t, t_end, last_restart.c_str());
+  return exit_run_failed;
+}
+
+}  // namespace hullpoint::app

@@ -1,0 +1,28 @@
+#pragma once
+// The command line every simulation app shares:
+//   APP --deck FILE [--out DIR] [--restart FILE] [--quiet]
+// plus the exit codes of its outcomes. Kokkos options (--kokkos-...) pass
+// through to Kokkos::initialize.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace hullpoint::app {
+
+constexpr int exit_bad_input = 2;   // bad arguments or deck (the message names the key)
+constexpr int exit_run_failed = 4;  // the run failed mid-way (the last good state is written)
+
+struct AppOptions {
+  std::filesystem::path deck;
+  std::filesystem::path out;
+  std::optional<std::filesystem::path> restart;
+  bool quiet = false;
+};
+
+// Parses argv; on a bad or missing argument (or --help) prints the problem
+// and the usage line to stderr and exits with exit_bad_input.
+AppOptions parse_app_options(const std::string& app, const std::filesystem::path& default_out, int argc,
+                             char* argv[]);
+
+}  // namespace hullpoint::app

@@ -1,0 +1,59 @@
+#pragma once
+// The deck keys of the dual-particle scheme that every simulation app
+// reads the same way, and the stepper parameters they make:
+//
+//   [viscosity]  a1 >= 0, a2 >= 0                                required
+//                q1_form = "symmetrized" | "literal"              optional ("symmetrized")
+//                q2_form = "normalized" | "continuous" | "plain_sum"   optional ("normalized")
+//                hoop_q1, hoop_q2 = true | false (rz hoop viscosity, METHOD 5.7)   optional (true)
+//   [stabilization] hourglass_linear >= 0, hourglass_quadratic >= 0   optional (1, 0; 0, 0: off)
+//   [neighbors]  blend in [0, 1]                                 optional (0.75)
+//   [time]       cfl in (0, 1], growth_cap >= 1                  required
+
+#include <hullpoint/io/deck.hpp>
+#include <hullpoint/kernels/dual_hydro.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hullpoint::app {
+
+struct HydroDeck {
+  double a1 = 0.75;
+  double a2 = 4.0;
+  std::string q1_form = "symmetrized";
+  std::string q2_form = "normalized";
+  // ViscosityParams::hoop_q1, hoop_q2 (rz only): without a hoop Q the
+  // in-plane Q pulls the gas onto the axis and the Noh rz run fails.
+  bool hoop_q1 = true;
+  bool hoop_q2 = true;
+  double hourglass_linear = 1.0;  // HourglassParams
+  double hourglass_quadratic = 0.0;
+  double blend = 0.75;
+  double cfl = 0.8;
+  double growth_cap = 1.1;
+};
+
+// The dotted keys above, for Deck::reject_unknown.
+const std::vector<std::string>& hydro_deck_keys();
+// An app's own keys followed by the keys above.
+std::vector<std::string> with_hydro_deck_keys(std::vector<std::string> app_keys);
+
+// Reads and checks the keys; `defaults` holds the optional keys' values.
+HydroDeck read_hydro_deck(const io::Deck& deck, const HydroDeck& defaults = {});
+
+// Every plane x_a = 0 as a symmetry plane: the Noh quadrant / octant; the
+// axis and the wall (rz), or x = 0, y = 0 and the wall (3D) of the Taylor rod.
+template <class Geometry>
+std::uint32_t every_symmetry_plane() {
+  std::uint32_t planes = flags::none;
+  for (int a = 0; a < Geometry::dim; ++a) planes |= flags::symmetry(a);
+  return planes;
+}
+
+// Stepper parameters with the planes x_a = 0 (bits flags::symmetry(a)) as
+// symmetry planes.
+DualHydroParams hydro_params(const HydroDeck& h, std::uint32_t symmetry_planes);
+
+}  // namespace hullpoint::app

@@ -1,0 +1,149 @@
+// The Taylor anvil's library pieces on every backend (METHOD.md 8.3): the
+// initial lattice of the rod in rz and as a 3D quarter rod (counts, flags on
+// every boundary layer, volumes that fill the rod), and a short run of the
+// dual stepper with the copper material, checked for invariants: finite
+// fields, constant masses, the rod only shortens, the footprint only grows,
+// the wall points stay on the wall, kinetic energy does not grow.
+#include <hullpoint/core/geometry.hpp>
+#include <hullpoint/core/particle_flags.hpp>
+#include <hullpoint/kernels/dual_hydro_step.hpp>
+#include <hullpoint/kernels/dual_neighbors.hpp>
+#include <hullpoint/kernels/materials/copper.hpp>
+#include <hullpoint/kernels/problems/taylor_metrics.hpp>
+#include <hullpoint/kernels/problems/taylor_setup.hpp>
+
+#include <backends.hpp>
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <tuple>
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+hullpoint::taylor::Setup paper_setup() { return {}; }  // R 0.38, L 2.54, spacing 0.076, 190 m/s
+
+// The rod's volume in the geometry's measure: the quarter rod in 3D is
+// bounded by the mapped lattice's chords, so it falls a little short.
+template <class Geometry>
+double rod_volume(const hullpoint::taylor::Setup& s) {
+  return (Geometry::dim == 2 ? 1.0 : 0.25) * pi * s.radius * s.radius * s.length;
+}
+
+template <class Geometry>
+void check_initial_lattice() {
+  using Space = Kokkos::DefaultHostExecutionSpace;
+  constexpr int D = Geometry::dim;
+  const auto s = paper_setup();
+  const auto state = hullpoint::taylor::initial_state<Geometry>(Space(), s, hullpoint::ofhc_copper::equation_of_state());
+  const auto l = hullpoint::taylor::lattice(s);
+  CHECK(l.n_r == 5);
+  CHECK(l.n_z == 33);  // 2.54 / 0.076 = 33.4: 33 cells of 0.0770 cm
+  const int section_s = D == 2 ? 6 : 36, section_v = D == 2 ? 5 : 25;
+  REQUIRE(state.stress.size() == section_s * 34);
+  REQUIRE(state.velocity.size() == section_v * 33);
+  auto sx = hullpoint::test::to_host(state.stress.x);
+  auto sf = hullpoint::test::to_host(state.stress.flags);
+  auto sv = hullpoint::test::to_host(state.stress.volume);
+  auto sT = hullpoint::test::to_host(state.stress.T);
+  auto su = hullpoint::test::to_host(state.stress.u);
+  auto vx = hullpoint::test::to_host(state.velocity.x);
+  auto vm = hullpoint::test::to_host(state.velocity.mass);
+  auto vu = hullpoint::test::to_host(state.velocity.u);
+  double vol_s = 0.0, mass_v = 0.0;
+  int wall = 0, free = 0, axis = 0;
+  for (int i = 0; i < state.stress.size(); ++i) {
+    vol_s += sv(i);
+    const double z = sx(i, D - 1);
+    const double r = D == 2 ? sx(i, 0) : std::hypot(sx(i, 0), sx(i, 1));
+    const bool on_wall = (sf(i) & hullpoint::flags::symmetry(D - 1)) != 0;
+    const bool on_free = (sf(i) & hullpoint::flags::free_surface) != 0;
+    CHECK(on_wall == (z == 0.0));
+    CHECK(on_free == (z == s.length || std::abs(r - s.radius) < 1e-12));
+    if (on_wall || on_free || (sf(i) & hullpoint::flags::symmetry(0))) CHECK((sf(i) & hullpoint::flags::boundary));
+    CHECK(r <= s.radius * (1 + 1e-12));
+    CHECK(sT(i) == s.T_room);
+    CHECK(su(i, D - 1) == -s.impact_speed);
+    wall += on_wall;
+    free += on_free;
+    axis += (sf(i) & hullpoint::flags::symmetry(0)) != 0;
+  }
+  for (int i = 0; i < state.velocity.size(); ++i) {
+    mass_v += vm(i);
+    CHECK(vu(i, D - 1) == -s.impact_speed);
+    CHECK(vx(i, D - 1) > 0.0);
+    CHECK(vx(i, D - 1) < s.length);
+  }
+  CHECK(wall == section_s);
+  CHECK(axis == (D == 2 ? 34 : 6 * 34));
+  CHECK(free == (D == 2 ? 6 + 33 : 36 + 11 * 33));  // the top, then the outer surface below it
+  // Both sets fill the rod (3D: the polygon through the outer nodes).
+  const double tol = D == 2 ? 1e-12 : 0.01;
+  CHECK(vol_s == Approx(rod_volume<Geometry>(s)).epsilon(tol));
+  CHECK(mass_v == Approx(s.rho0 * vol_s).epsilon(1e-12));
+}
+
+}  // namespace
+
+TEST_CASE("the Taylor rod lattice in rz and as a 3D quarter rod", "[taylor][setup]") {
+  check_initial_lattice<hullpoint::Axisymmetric2D>();
+  check_initial_lattice<hullpoint::Cartesian3D>();
+}
+
+TEST_CASE("the Taylor setup names a rod too thin for the lattice", "[taylor][setup]") {
+  auto s = paper_setup();
+  s.spacing = 0.3;  // round(0.38 / 0.3) = 1 cell across the radius
+  CHECK_THROWS_WITH(hullpoint::taylor::lattice(s), Catch::Contains("radius"));
+}
+
+TEMPLATE_LIST_TEST_CASE("a short Taylor run keeps its invariants", "[taylor][step]", Backends) {
+  using Space = TestType;
+  using Mem = typename Space::memory_space;
+  using G = hullpoint::Axisymmetric2D;
+  using Solid = hullpoint::Material<hullpoint::MieGruneisen, hullpoint::J2Plasticity<hullpoint::JohnsonCook>>;
+  const Space space;
+  const auto s = paper_setup();
+  const auto eos = hullpoint::ofhc_copper::equation_of_state();
+  auto init = hullpoint::taylor::initial_state<G>(space, s, eos);
+  hullpoint::DualHydroState<G, Mem> y;
+  y.stress = init.stress;
+  y.velocity = init.velocity;
+  hullpoint::DualHydroParams params;
+  params.viscosity.a1 = 0.16;
+  params.viscosity.a2 = 2.0;
+  params.symmetry_planes = hullpoint::flags::symmetry(0) | hullpoint::flags::symmetry(1);
+  hullpoint::initialize_dual_neighbors(space, y, params, s.spacing);
+  hullpoint::DualHydroStepper<G, Solid, Space> stepper(space, y, Solid{eos, hullpoint::ofhc_copper::strength()}, params);
+
+  const double mass_s = hullpoint::taylor::sum_of(y.stress.mass);
+  const double mass_v = hullpoint::taylor::sum_of(y.velocity.mass);
+  const double ke0 = hullpoint::taylor::kinetic_energy(y.velocity);
+  CHECK(ke0 == Approx(0.5 * s.rho0 * pi * s.radius * s.radius * s.length * s.impact_speed * s.impact_speed));
+  double length = s.length, footprint = s.radius;
+  for (int k = 0; k < 20; ++k) {
+    stepper.step(y, 100.0);
+    const auto o = hullpoint::taylor::make_outline(y.stress, y.velocity);
+    INFO("step " << y.steps << ", t = " << y.t);
+    const double L = hullpoint::taylor::rod_length(o), R = hullpoint::taylor::footprint_radius(o);
+    CHECK(std::isfinite(L));
+    CHECK(L <= length + 1e-12);
+    CHECK(R >= footprint - 1e-12);
+    length = L;
+    footprint = R;
+    for (std::size_t i = 0; i < o.n_stress(); ++i) {
+      CHECK(std::isfinite(o.rho[i]));
+      CHECK(o.rho[i] > 0.0);
+      CHECK(o.eps_p[i] >= 0.0);
+      CHECK(o.temperature[i] >= s.T_room);
+      if (o.on_wall(i)) CHECK(o.z(i) == 0.0);  // u_z = 0 on the wall
+    }
+    CHECK(hullpoint::taylor::kinetic_energy(y.velocity) <= ke0);
+  }
+  CHECK(y.t > 0.5);  // the time step is of order 0.08 us
+  CHECK(length < s.length);
+  CHECK(footprint > s.radius);
+  CHECK(hullpoint::taylor::max_plastic_strain(hullpoint::taylor::make_outline(y.stress, y.velocity)) > 0.0);
+  CHECK(hullpoint::taylor::sum_of(y.stress.mass) == mass_s);
+  CHECK(hullpoint::taylor::sum_of(y.velocity.mass) == mass_v);
+}

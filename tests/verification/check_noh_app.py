@@ -1,0 +1,100 @@
+#!/usr/bin/python3
+"""End-to-end checks of hullpoint-noh against the exact Noh solution.
+
+  check_noh_app.py APP DECK_DIR WORK_DIR CASE
+
+CASE is one of
+  cylindrical  apps/noh/noh-cyl-2d.toml to 60 us: the run completes, the
+               plateau density is 16 within 10 % and the shock is at 20 cm
+               within 2 cm on every ray (issue 7)
+  refinement   apps/noh/noh-rz.toml and noh-rz-2x.toml to 60 us: both
+               complete and the L1 density error falls with refinement
+  restart      a short rz run restarted from a mid-run restart file ends
+               with a restart file and profile identical byte for byte to
+               the uninterrupted run's
+"""
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+
+def fail(message):
+    print("FAIL: " + message)
+    sys.exit(1)
+
+
+def run_deck(app, deck, out, *extra):
+    shutil.rmtree(out, ignore_errors=True)
+    r = subprocess.run([app, "--deck", deck, "--out", out, "--quiet", *extra], capture_output=True, text=True)
+    if r.returncode != 0:
+        fail(f"{os.path.basename(deck)}: exit {r.returncode}: {r.stderr.strip()[-600:]}")
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    if summary.get("complete") is not True:
+        fail(f"{os.path.basename(deck)}: summary.json says the run is not complete")
+    return summary
+
+
+def case_cylindrical(app, deck_dir, work):
+    s = run_deck(app, os.path.join(deck_dir, "noh-cyl-2d.toml"), os.path.join(work, "cyl"))
+    exact, plateau = s["plateau_density_exact"], s["plateau_density_mean"]
+    print(f"plateau {plateau:.3f} (exact {exact}), rays {s['shock_radius_rays']}, L1 {s['density_L1']:.3f}")
+    if abs(exact - 16.0) > 1e-12:
+        fail(f"plateau_density_exact {exact}, expected 16")
+    if not abs(plateau - exact) <= 0.10 * exact:
+        fail(f"plateau density {plateau} not within 10 % of {exact}")
+    r_exact = s["shock_radius_exact"]
+    for ray, r in s["shock_radius_rays"].items():
+        if not abs(r - r_exact) <= 2.0:
+            fail(f"shock radius {r} on the {ray} ray not within 2 cm of {r_exact}")
+
+
+def case_refinement(app, deck_dir, work):
+    base = run_deck(app, os.path.join(deck_dir, "noh-rz.toml"), os.path.join(work, "rz-1x"))
+    fine = run_deck(app, os.path.join(deck_dir, "noh-rz-2x.toml"), os.path.join(work, "rz-2x"))
+    print(f"L1 {base['density_L1']:.3f} -> {fine['density_L1']:.3f}, "
+          f"plateau {base['plateau_density_mean']:.2f} -> {fine['plateau_density_mean']:.2f}")
+    if not fine["density_L1"] < base["density_L1"]:
+        fail(f"L1 density error does not fall with refinement: {base['density_L1']} -> {fine['density_L1']}")
+
+
+def case_restart(app, deck_dir, work):
+    with open(os.path.join(deck_dir, "noh-rz.toml")) as f:
+        text = f.read()
+    text = re.sub(r"(?m)^t_end = .*$", "t_end = 4.0", text)
+    text = re.sub(r"(?m)^snapshot_interval = .*$", "snapshot_interval = 1.0", text)
+    text = re.sub(r"(?m)^restart_interval = .*$", "restart_interval = 1.5", text)
+    deck = os.path.join(work, "restart.toml")
+    os.makedirs(work, exist_ok=True)
+    with open(deck, "w") as f:
+        f.write(text)
+    full, resumed = os.path.join(work, "full"), os.path.join(work, "resumed")
+    s = run_deck(app, deck, full)
+    files = sorted(n for n in os.listdir(full) if n.startswith("restart_"))
+    if len(files) < 3:
+        fail(f"expected a mid-run restart file in {full}: {files}")
+    last = "restart_%08d.hprst" % s["steps"]
+    run_deck(app, deck, resumed, "--restart", os.path.join(full, files[1]))
+    for name in (last, "profile.csv"):
+        with open(os.path.join(full, name), "rb") as a, open(os.path.join(resumed, name), "rb") as b:
+            if a.read() != b.read():
+                fail(f"{name} of the run restarted from {files[1]} differs from the uninterrupted run's")
+
+
+def main():
+    if len(sys.argv) != 5:
+        fail("usage: check_noh_app.py APP DECK_DIR WORK_DIR CASE")
+    app, deck_dir, work, case = sys.argv[1:]
+    cases = {"cylindrical": case_cylindrical, "refinement": case_refinement, "restart": case_restart}
+    if case not in cases:
+        fail(f"unknown case {case}")
+    cases[case](app, deck_dir, os.path.join(work, case))
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
