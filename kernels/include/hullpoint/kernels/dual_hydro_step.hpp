@@ -200,7 +200,8 @@ class DualHydroStepper {
     // 7. stress-point rates
     {
       const auto L = L_, sigma = sigma_, S = s.S;
-      const auto xs = r.xs, drho = r.rho, de = r.e, dS = r.S;
+      const auto xs = r.xs, dS = r.S;
+      const auto drho = r.rho, de = r.e;
       const auto heat = hg_.heat;
       Kokkos::parallel_for(
           "hullpoint::dual_hydro::stress_rates", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_s),
@@ -253,8 +254,8 @@ class DualHydroStepper {
         });
     const auto s0 = y0_;
     const auto s = y.stress;
-    const auto axs = r0_.xs, bxs = r1_.xs, arho = r0_.rho, brho = r1_.rho, ae = r0_.e, be = r1_.e, aS = r0_.S,
-               bS = r1_.S;
+    const auto axs = r0_.xs, bxs = r1_.xs, aS = r0_.S, bS = r1_.S;
+    const auto arho = r0_.rho, brho = r1_.rho, ae = r0_.e, be = r1_.e;
     Kokkos::parallel_for(
         "hullpoint::dual_hydro::advance_stress_points", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()),
         KOKKOS_LAMBDA(int i) {
@@ -265,7 +266,8 @@ class DualHydroStepper {
         });
     if constexpr (!std::is_same_v<std::decay_t<decltype(material_.strength)>, NoStrength>) {
       const auto material = material_;
-      const auto d_eps = d_eps_, dT = dT_, L = L_;
+      const auto d_eps = d_eps_, dT = dT_;
+      const auto L = L_;
       Kokkos::parallel_for(
           "hullpoint::dual_hydro::plastic_return", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()),
           KOKKOS_LAMBDA(int i) {

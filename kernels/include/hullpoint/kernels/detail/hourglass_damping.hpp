@@ -97,7 +97,8 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
                       const SymmetryMirrors<Mem>& m, const MlsParams& mls, const HourglassParams& hg,
                       HourglassWork<Mem>& w) {
   const auto off = m.list.offsets, idx = m.list.indices;
-  const auto vx = m.x, vu = m.u, force = w.edge_force, heat = w.heat;
+  const auto vx = m.x, vu = m.u, force = w.edge_force;
+  const auto heat = w.heat;
   const double tol2 = mls.coincident_tolerance * mls.coincident_tolerance;
   Kokkos::parallel_for(
       "hullpoint::dual_hydro::hourglass::forces", Kokkos::RangePolicy<ExecSpace>(space, 0, m.list.size()),
@@ -152,7 +153,8 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
 template <int Dim, class ExecSpace, class Mem, class MV, class Acc>
 void add_hourglass_acceleration(const ExecSpace& space, const SymmetryMirrors<Mem>& m, const HourglassWork<Mem>& w,
                                 const MV& mv, const Acc& acc) {
-  const auto t_off = w.t_off, t_entry = w.t_entry, force = w.edge_force;
+  const auto t_off = w.t_off, t_entry = w.t_entry;
+  const auto force = w.edge_force;
   const auto idx = m.list.indices, axes = m.axes;
   const int n_v = m.n_v;
   Kokkos::parallel_for(

@@ -115,7 +115,8 @@ void build_symmetry_mirrors(const ExecSpace& space, const NeighborList<Mem>& rea
 // Positions and velocities of the augmented set from the real points.
 template <int Dim, class ExecSpace, class Mem, class VX, class VU>
 void update_symmetry_mirrors(const ExecSpace& space, SymmetryMirrors<Mem>& m, const VX& vx, const VU& vu) {
-  const auto x = m.x, u = m.u, source = m.source, axes = m.axes;
+  const auto x = m.x, u = m.u;  // (one auto per type: nvcc insists)
+  const auto source = m.source, axes = m.axes;
   const int n_v = m.n_v;
   Kokkos::parallel_for(
       "hullpoint::dual_hydro::mirrors::update", Kokkos::RangePolicy<ExecSpace>(space, 0, n_v + m.n_m),
