@@ -91,13 +91,17 @@ TEMPLATE_LIST_TEST_CASE("dual hydro: a translating cold block moves rigidly", "[
   auto sx = hullpoint::test::to_host(y.stress.x);
   auto rho = hullpoint::test::to_host(y.stress.rho);
   auto e = hullpoint::test::to_host(y.stress.e);
+  auto su = hullpoint::test::to_host(y.stress.u);  // the output u_s of the last step (block starts with 0)
   for (std::size_t v = 0; v < x.extent(0); ++v)
     for (int a = 0; a < 2; ++a) {
       CHECK(u(v, a) == Approx(u0[a]).margin(1e-12));
       CHECK(x(v, a) == Approx(x0(v, a) + u0[a] * y.t).margin(1e-11));
     }
   for (std::size_t s = 0; s < sx.extent(0); ++s) {
-    for (int a = 0; a < 2; ++a) CHECK(sx(s, a) == Approx(s0(s, a) + u0[a] * y.t).margin(1e-11));
+    for (int a = 0; a < 2; ++a) {
+      CHECK(sx(s, a) == Approx(s0(s, a) + u0[a] * y.t).margin(1e-11));
+      CHECK(su(s, a) == Approx(u0[a]).margin(1e-12));
+    }
     CHECK(rho(s) == Approx(1.0).margin(1e-12));
     CHECK(e(s) == Approx(0.0).margin(1e-12));
   }

@@ -101,6 +101,7 @@ class DualHydroStepper {
       evaluate_rates(state, r1_, at);
       advance(state, dt, true);   // corrector: Y^n+1 = Y^n + dt/2 (R(Y^n) + R(Y*))
       detail::require_valid_state<Geometry>(space_, state, at);
+      finish_state(state);
       state.t = (t_end - state.t <= dt) ? t_end : state.t + dt;
       state.steps += 1;
       state.dt_last = dt;
@@ -134,15 +135,9 @@ class DualHydroStepper {
     mls_velocity_gradient<Geometry>(space_, s.x, u_s_, mx, mu, s2v, mls, L_, status_s_);
     detail::require_fit(space_, status_s_, at, "stress point", "velocity gradient (M8)");
     // 3. equation of state
+    equation_of_state(s);
     const auto material = material_;
-    const auto rho = s.rho, e = s.e, p = s.p, c = s.c;
-    const double G = shear_modulus(material.strength);
-    Kokkos::parallel_for(
-        "hullpoint::dual_hydro::eos", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_s), KOKKOS_LAMBDA(int i) {
-          p(i) = material.eos.pressure(rho(i), e(i));
-          const double cb = material.eos.sound_speed(rho(i), e(i));
-          c(i) = G > 0.0 ? math::sqrt(cb * cb + 4.0 * G / (3.0 * rho(i))) : cb;
-        });
+    const auto rho = s.rho, p = s.p, c = s.c;
     // Hourglass damping from the residuals of the fits of 1.-2.
     const bool hourglass = params_.hourglass.linear > 0.0 || params_.hourglass.quadratic > 0.0;
     if (hourglass) {
@@ -223,6 +218,33 @@ class DualHydroStepper {
 
   // The members below are public only because nvcc does not allow extended
   // lambdas in private member functions; they are not part of the API.
+
+  // p, c (longitudinal for solids) of the stress points from their rho, e.
+  void equation_of_state(const StressPoints<D, Mem>& s) const {
+    const auto material = material_;
+    const auto rho = s.rho, e = s.e, p = s.p, c = s.c;
+    const double G = shear_modulus(material.strength);
+    Kokkos::parallel_for(
+        "hullpoint::dual_hydro::eos", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()), KOKKOS_LAMBDA(int i) {
+          p(i) = material.eos.pressure(rho(i), e(i));
+          const double cb = material.eos.sound_speed(rho(i), e(i));
+          c(i) = G > 0.0 ? math::sqrt(cb * cb + 4.0 * G / (3.0 * rho(i))) : cb;
+        });
+  }
+
+  // The derived stress-point fields of the new state, for output: u_s (M10
+  // with the symmetry condition) and p, c; the rates never read them.
+  void finish_state(State& y) {
+    detail::update_symmetry_mirrors<D>(space_, mirrors_, y.velocity.x, y.velocity.u);
+    mls_stress_point_velocity<Geometry>(space_, y.stress.x, mirrors_.x, mirrors_.u, mirrors_.list, params_.mls,
+                                        y.stress.u, status_s_);
+    const auto u = y.stress.u;
+    const auto flags = y.stress.flags;
+    Kokkos::parallel_for(
+        "hullpoint::dual_hydro::symmetry_velocity", Kokkos::RangePolicy<ExecSpace>(space_, 0, y.stress.size()),
+        KOKKOS_LAMBDA(int i) { detail::symmetry_velocity<D>(flags, u, i); });
+    equation_of_state(y.stress);
+  }
 
   // (V9) at the start state, capped in growth and clipped to t_end; call
   // right after evaluate_rates of that state (it reuses u_s and the mirrors).
