@@ -23,7 +23,7 @@ endif()
 # 2, nothing written), the outputs and invariants of a few steps in rz and
 # 3D, and restart equivalence byte for byte.
 if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
-  foreach(_case bad_deck short_run deck_3d restart)
+  foreach(_case bad_deck short_run deck_3d restart to_rest)
     add_test(NAME taylor_app_${_case}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_taylor_app.py $<TARGET_FILE:hullpoint-taylor>
               ${PROJECT_SOURCE_DIR}/apps/taylor ${CMAKE_CURRENT_BINARY_DIR}/taylor_app ${_case})

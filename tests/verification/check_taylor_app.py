@@ -11,6 +11,8 @@ CASE is one of
              finite, the rod only shortens and the footprint only grows
   restart    a run restarted from a mid-run restart file ends with a restart
              file identical byte for byte to the uninterrupted run's
+  to_rest    the rz deck runs to rest (KE < 0.5 %); the rod shortens and
+             spreads and keeps its mass (the 3 % band is not met yet)
   deck_3d    one step of the 3D quarter-rod deck with the same invariants
              (the 3D stepper blows up within a few steps of the impact; see
              the issue 8 report: more steps here once it does not)
@@ -160,6 +162,25 @@ def case_restart(app, deck_dir, work):
         fail(f"restart under a changed deck: exit {r.returncode}: {r.stderr.strip()}")
 
 
+def case_to_rest(app, deck_dir, work):
+    """The shipped rz deck runs until the rod is at rest (KE < 0.5 %)."""
+    out = os.path.join(work, "out")
+    r = run(app, "--deck", os.path.join(deck_dir, "taylor-cu-190-rz.toml"), "--out", out)
+    if r.returncode != 0:
+        fail(f"rz deck to rest: exit {r.returncode}: {r.stderr.strip()[-600:]}")
+    with open(os.path.join(out, "summary.json")) as f:
+        s = json.load(f)
+    print(f"final length {s['final_length_cm']:.4f} cm (measured {s['final_length_measured_cm']}), "
+          f"footprint {s['footprint_radius_cm']:.4f} cm (measured {s['footprint_radius_measured_cm']}), "
+          f"at rest at {s['t_final_us']:.1f} us")
+    if s.get("at_rest") is not True or not s["kinetic_energy_fraction"] <= 0.005:
+        fail(f"the rod is not at rest: kinetic energy fraction {s['kinetic_energy_fraction']}")
+    if not (s["final_length_cm"] < s["initial_length_cm"] and s["footprint_radius_cm"] > s["initial_radius_cm"]):
+        fail("the rod did not shorten and spread")
+    if abs(s["total_mass"] - s["total_mass_initial"]) > 1e-12 * s["total_mass_initial"]:
+        fail("mass changed")
+
+
 def main():
     if len(sys.argv) != 5:
         sys.exit(__doc__)
@@ -175,6 +196,8 @@ def main():
         case_short_run(app, deck_dir, work, "taylor-cu-190-3d.toml", 1)
     elif case == "restart":
         case_restart(app, deck_dir, work)
+    elif case == "to_rest":
+        case_to_rest(app, deck_dir, work)
     else:
         sys.exit(f"check_taylor_app.py: unknown case {case}")
     print(f"check_taylor_app.py {case}: ok")

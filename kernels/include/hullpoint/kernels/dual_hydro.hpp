@@ -69,9 +69,11 @@ struct DualHydroParams {
   // (InteriorHullParams::affine_target_flags): u_s is the intercept of the
   // unconstrained fit (M10), which needs dim + 1 affinely independent
   // points, and a surface's first layer alone (all at one depth) leaves the
-  // surface unable to strain along its normal. Needed by a solid's free
-  // surface (the Taylor rod); off for the Noh gas, whose cold outer layer
-  // it destabilises.
+  // surface unable to strain along its normal. Also counts mirror images in
+  // the rank check only for points on a plane, as the fits do
+  // (InteriorHullParams::rank_images_on_plane_only). Needed by a solid's
+  // free surface (the Taylor rod); off for the Noh gas, which it
+  // destabilises (the cold outer layer, points near the planes).
   bool free_surface_affine = false;
 };
 

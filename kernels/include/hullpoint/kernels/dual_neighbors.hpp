@@ -34,7 +34,11 @@ void select_dual_neighbors(const ExecSpace& space, DualHydroState<Geometry, Mem>
   constexpr int MaxC = dual_max_candidates<Geometry::dim>();
   InteriorHullParams to_vel = params.hull;
   to_vel.rank = RankRequirement::linear;  // velocity gradient through u_s (M8)
-  if (params.free_surface_affine) to_vel.affine_target_flags = flags::free_surface;
+  if (params.free_surface_affine) {
+    to_vel.affine_target_flags = flags::free_surface;
+    // A point near (not on) a plane fits with its real neighbours only.
+    to_vel.rank_images_on_plane_only = true;
+  }
   InteriorHullParams to_stress = params.hull;
   to_stress.rank = RankRequirement::affine;  // stress divergence, centred fit (M5)
 

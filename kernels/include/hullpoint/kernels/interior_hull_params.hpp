@@ -49,6 +49,10 @@ struct InteriorHullParams {
   // amplifies the velocity noise by ~sqrt(kappa).
   std::uint32_t affine_target_flags = 0u;
   double affine_target_max_condition = 1e4;
+  // The rank check counts mirror images only across the planes the target
+  // lies on (|x_a| <= tolerance * l_i), for fits that mirror only on-plane
+  // points (the dual stepper's detail/symmetry_mirrors.hpp).
+  bool rank_images_on_plane_only = false;
 };
 
 // Optional per-call Views; an empty View means absent.

@@ -320,7 +320,12 @@ struct SelectInteriorHull {
         if (w.set.source[p] >= 0) w.by_distance[nd++] = w.set.source[p];
       }
       bool enough = false;
-      const int added = rank_fallback<Dim>(w.x, w.by_distance, nd, w.r, w.group, w.sel, n, active, xi, rank,
+      // With rank_images_on_plane_only the images count only for a target on
+      // the plane, as the dual stepper mirrors only those (symmetry_mirrors.hpp).
+      const int rank_planes = params.rank_images_on_plane_only
+                                  ? active_planes<Dim>(symmetry_planes, xi, params.tolerance * ell) & active
+                                  : active;
+      const int added = rank_fallback<Dim>(w.x, w.by_distance, nd, w.r, w.group, w.sel, n, rank_planes, xi, rank,
                                            max_condition, params.tolerance, w.keep, enough);
       if (added > 0) st |= fallback_used;
       if (!enough) st |= too_few;
