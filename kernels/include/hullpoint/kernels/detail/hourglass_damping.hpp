@@ -33,6 +33,7 @@ namespace hullpoint::detail {
 template <class Mem>
 struct HourglassWork {
   VectorView<Mem> edge_force;       // per entry of the augmented list, (nnz, dim)
+  ScalarView<Mem> edge_weight;      // the fit's weight of each entry, normalised in pass 2
   ScalarView<Mem> heat;             // per stress point: the work rate given as heat
   Kokkos::View<int*, Mem> t_off;    // transpose: velocity point -> its entries
   Kokkos::View<int*, Mem> t_entry;  // entries, ascending within a row
@@ -58,6 +59,7 @@ void build_hourglass_transpose(const ExecSpace& space, const SymmetryMirrors<Mem
     w.t_entry = Kokkos::View<int*, Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, l + "::t_entry"), nnz);
     w.edge_force = VectorView<Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, l + "::edge_force"), nnz,
                                    m.x.extent(1));
+    w.edge_weight = ScalarView<Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, l + "::edge_weight"), nnz);
   }
   const auto t_off = w.t_off, cursor = w.cursor, t_entry = w.t_entry, source = m.source;
   const auto idx = m.list.indices;
@@ -98,7 +100,7 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
                       HourglassWork<Mem>& w) {
   const auto off = m.list.offsets, idx = m.list.indices;
   const auto vx = m.x, vu = m.u, force = w.edge_force;
-  const auto heat = w.heat;
+  const auto heat = w.heat, weight = w.edge_weight;
   const double tol2 = mls.coincident_tolerance * mls.coincident_tolerance;
   Kokkos::parallel_for(
       "hullpoint::dual_hydro::hourglass::forces", Kokkos::RangePolicy<ExecSpace>(space, 0, m.list.size()),
@@ -127,6 +129,7 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
             rr += r[a] * r[a];
             force(k, a) = r[a];  // the residual, scaled in pass 2
           }
+          weight(k) = wk;
           w_sum += wk;
           res2 += wk * rr;
         }
@@ -137,14 +140,10 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
           res2 /= w_sum;
           nu = (hg.linear * c(s) + hg.quadratic * math::sqrt(res2)) / ell;
         }
-        // Pass 2: F = -m nu w^ r.
-        for (int k = off(s); k < off(s + 1); ++k) {
-          double r2 = 0.0;
-          for (int a = 0; a < Dim; ++a) r2 += (vx(idx(k), a) - sx(s, a)) * (vx(idx(k), a) - sx(s, a));
-          const double q2 = r2_max > 0.0 ? r2 / r2_max : 0.0;
-          const double wk = q2 > tol2 && w_sum > 0.0 ? mls_weight(mls.weight, mls.kernel_support, q2) / w_sum : 0.0;
-          for (int a = 0; a < Dim; ++a) force(k, a) *= -ms(s) * nu * wk;
-        }
+        // Pass 2: F = -m nu w^ r, with the weights of pass 1.
+        const double scale = w_sum > 0.0 ? -ms(s) * nu / w_sum : 0.0;
+        for (int k = off(s); k < off(s + 1); ++k)
+          for (int a = 0; a < Dim; ++a) force(k, a) *= scale * weight(k);
         heat(s) = nu * res2;  // per unit mass of s
       });
 }
