@@ -45,6 +45,7 @@ debian_packages=(
   libeigen3-dev libhdf5-dev catch2 libbenchmark-dev libqhull-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   python3-matplotlib python3-h5py python3-numpy
+  strace  # the crash-safety test kills runs inside chosen writes
 )
 
 apt_updated=0

@@ -23,23 +23,28 @@ endforeach()
 # hullpoint_add_test(NAME SOURCES ... [LIBS ...] [HOST_ONLY])
 # Kernel tests are TEMPLATE_LIST_TEST_CASEs over Backends; each instance
 # becomes one ctest entry named "<NAME>: <case> - Backends - <k> [<BACKEND>]".
+# Every entry carries the label "unit" (ctest -L unit: the sanitizer run).
 # HOST_ONLY binaries hold plain TEST_CASEs (parsers, host-side tools).
+# The target unit_tests builds them all.
+add_custom_target(unit_tests)
 function(hullpoint_add_test name)
   cmake_parse_arguments(ARG "HOST_ONLY" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  add_dependencies(unit_tests ${name})
   target_link_libraries(${name} PRIVATE hullpoint_test_main hullpoint::hullpoint Eigen3::Eigen ${ARG_LIBS})
   hullpoint_warnings(${name})
   if(HULLPOINT_HAS_CUDA)
     # Listing the cases would run the binary at build time, which needs a GPU:
     # one ctest entry per binary; bench/gpu-check.sh runs them on the card.
     add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS unit)
   elseif(ARG_HOST_ONLY)
-    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES LABELS unit)
   else()
     set(_index 0)
     foreach(_backend IN LISTS _test_backends)
       catch_discover_tests(${name} TEST_SPEC "*- ${_index}" TEST_PREFIX "${name}: "
-                           TEST_SUFFIX " [${_backend}]")
+                           TEST_SUFFIX " [${_backend}]" PROPERTIES LABELS unit)
       math(EXPR _index "${_index} + 1")
     endforeach()
   endif()
@@ -48,5 +53,9 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(verification)
 add_subdirectory(verification/neighbors)
+add_subdirectory(bad_inputs)
 add_subdirectory(headers)
 add_subdirectory(install)
+if(NOT HULLPOINT_HAS_CUDA)
+  add_subdirectory(fuzz)  # host-only fuzz targets (issue 9)
+endif()

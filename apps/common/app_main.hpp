@@ -10,6 +10,7 @@
 #include "app_options.hpp"
 
 #include <hullpoint/core/error.hpp>
+#include <hullpoint/io/atomic_file.hpp>
 
 #include <Kokkos_Core.hpp>
 
@@ -34,6 +35,10 @@ int app_main(const char* app, const std::filesystem::path& default_out, int argc
   Kokkos::ScopeGuard kokkos(argc, argv);
   try {
     std::filesystem::create_directories(opt.out);
+    // What a killed earlier run left half-written under temporary names.
+    if (const auto stale = io::remove_stale_temporaries(opt.out); stale > 0 && !opt.quiet)
+      std::fprintf(stderr, "%s: removed %zu temporary files of an interrupted run from %s\n", app, stale,
+                   opt.out.c_str());
     return run(cfg, opt);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", app, e.what());

@@ -46,10 +46,14 @@ class DualRunFiles {
         series_(dir_, "snapshot") {}
 
   // Reads a restart into y (state, lists, step, time, last dt) and the
-  // schedule; the snapshot series forgets what came after it. Returns the
-  // file's data for the app's own scalars.
-  io::RestartData resume(const std::filesystem::path& file, State& y) {
+  // schedule; the snapshot series forgets what came after it. check(file)
+  // runs first (the app's setup comparison), so a file that fails it
+  // changes nothing and writes nothing. Returns the file's data for the
+  // app's own scalars.
+  io::RestartData resume(const std::filesystem::path& file, State& y,
+                         const std::function<void(const io::RestartData&)>& check = {}) {
     auto r = io::read_restart(file, {app_, Geometry::name, Geometry::dim});
+    if (check) check(r);
     io::get_particles<Geometry>(r, y.stress, y.velocity);
     y.stress_to_vel = io::get_neighbor_list<Mem>(r, "stress_to_vel", y.stress.size());
     y.vel_to_stress = io::get_neighbor_list<Mem>(r, "vel_to_stress", y.velocity.size());

@@ -7,7 +7,8 @@ const std::vector<std::string>& hydro_deck_keys() {
       "viscosity.a1",      "viscosity.a2",      "viscosity.q1_form",
       "viscosity.q2_form", "viscosity.hoop_q1", "viscosity.hoop_q2",
       "stabilization.hourglass_linear",         "stabilization.hourglass_quadratic",
-      "neighbors.blend",   "time.cfl",          "time.growth_cap"};
+      "neighbors.blend",   "neighbors.initial_radius",
+      "time.cfl",          "time.growth_cap"};
   return keys;
 }
 
@@ -30,6 +31,9 @@ HydroDeck read_hydro_deck(const io::Deck& deck, const HydroDeck& defaults) {
   h.hourglass_quadratic =
       io::require_nonnegative(deck, "stabilization.hourglass_quadratic", defaults.hourglass_quadratic);
   h.blend = io::require_in_range(deck, "neighbors.blend", 0.0, 1.0, defaults.blend);
+  // Below one spacing the first ring of the other set (at 0.71 spacings in
+  // 2D, 0.87 in 3D) is not all in.
+  h.initial_radius = io::require_at_least(deck, "neighbors.initial_radius", 1.0, defaults.initial_radius);
   h.cfl = io::require_in_range(deck, "time.cfl", 0.0, 1.0);
   if (!(h.cfl > 0.0)) deck.fail("time.cfl", "must be in (0, 1]");
   h.growth_cap = io::require_at_least(deck, "time.growth_cap", 1.0);
@@ -49,8 +53,10 @@ DualHydroParams hydro_params(const HydroDeck& h, std::uint32_t symmetry_planes) 
   p.hourglass.linear = h.hourglass_linear;
   p.hourglass.quadratic = h.hourglass_quadratic;
   p.hull.blend = h.blend;
+  p.initial_radius_factor = h.initial_radius;
   p.cfl = h.cfl;
   p.growth_cap = h.growth_cap;
+  p.dt_floor = h.dt_floor;
   p.symmetry_planes = symmetry_planes;
   return p;
 }

@@ -8,7 +8,16 @@
 //                hoop_q1, hoop_q2 = true | false (rz hoop viscosity, METHOD 5.7)   optional (true)
 //   [stabilization] hourglass_linear >= 0, hourglass_quadratic >= 0   optional (1, 0; 0, 0: off)
 //   [neighbors]  blend in [0, 1]                                 optional (0.75)
+//                initial_radius >= 1 (in spacings): the first step's
+//                  candidates, the other set's points within this many
+//                  spacings (DualHydroParams::initial_radius_factor)   optional (3)
 //   [time]       cfl in (0, 1], growth_cap >= 1                  required
+//
+// An app reads its own time-step floor key (DualHydroParams::dt_floor) into
+// HydroDeck::dt_floor. An initial_radius whose circle holds more candidates
+// than the hull selection's fixed capacity (64 in 2D, 160 in 3D: about 4.5
+// spacings in 2D, 3.3 in 3D) stops the run before step 1 with a message
+// naming the particle and "overflow" (exit_run_failed).
 
 #include <hullpoint/io/deck.hpp>
 #include <hullpoint/kernels/dual_hydro.hpp>
@@ -31,8 +40,10 @@ struct HydroDeck {
   double hourglass_linear = 1.0;  // HourglassParams
   double hourglass_quadratic = 0.0;
   double blend = 0.75;
+  double initial_radius = DualHydroParams{}.initial_radius_factor;  // spacings
   double cfl = 0.8;
   double growth_cap = 1.1;
+  double dt_floor = DualHydroParams{}.dt_floor;  // us; the app's own key
 };
 
 // The dotted keys above, for Deck::reject_unknown.

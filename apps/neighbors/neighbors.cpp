@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
 namespace hullpoint::apps {
 
@@ -78,6 +79,43 @@ std::string format(double v) {
   return buffer;
 }
 
+// Two rows of one set at the same point would make the pair coincident: the
+// hull selection drops a candidate at the target's own position (METHOD
+// 2.8), so the second row would silently lose the first as a neighbor and
+// the fits would see a zero distance. Throws naming the first row that
+// repeats an earlier one, and that earlier row.
+void require_distinct(const io::PointTable& t, const std::string& what) {
+  const auto n = t.rows;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  const auto less = [&](std::size_t i, std::size_t j) {
+    for (int a = 0; a < t.dim; ++a)
+      if (t.coordinate(i, a) != t.coordinate(j, a)) return t.coordinate(i, a) < t.coordinate(j, a);
+    return i < j;
+  };
+  std::sort(order.begin(), order.end(), less);
+  const auto same = [&](std::size_t i, std::size_t j) {
+    for (int a = 0; a < t.dim; ++a)
+      if (t.coordinate(i, a) != t.coordinate(j, a)) return false;
+    return true;
+  };
+  std::size_t first = n, repeat = n;  // the earliest repeating row and the row it repeats
+  for (std::size_t k = 1; k < n; ++k) {
+    if (!same(order[k - 1], order[k])) continue;
+    std::size_t g = k - 1;  // the group's first row (smallest index: the sort breaks ties by index)
+    while (g > 0 && same(order[g - 1], order[k])) --g;
+    if (order[k] < repeat) {
+      repeat = order[k];
+      first = order[g];
+    }
+  }
+  if (repeat == n) return;
+  std::string point;
+  for (int a = 0; a < t.dim; ++a) point += (a ? ", " : "") + format(t.coordinate(repeat, a));
+  throw Error(what + ": line " + std::to_string(t.line[repeat]) + " repeats the point (" + point + ") of line " +
+              std::to_string(t.line[first]) + " (duplicate points; remove one)");
+}
+
 }  // namespace detail
 
 std::string NeighborsSummary::line() const {
@@ -129,6 +167,8 @@ NeighborsSummary run_neighbors(const NeighborsOptions& options) {
                        ? default_radius_factor * median_nearest_spacing(sources, collocated ? "--input " + options.input
                                                                                           : "--sources " + options.sources)
                        : *options.radius;
+  detail::require_distinct(targets, "--input " + options.input);
+  if (!collocated) detail::require_distinct(sources, "--sources " + options.sources);
 
   Space space;
   const auto tx = detail::to_device(targets.x, targets.rows, dim, "hullpoint::neighbors::targets_x");

@@ -10,9 +10,14 @@
 // previous lists, the rates of METHOD 6.6, the predictor-corrector G13);
 // everything it carries between steps is in the restart file, so a
 // restarted run repeats the original bit for bit.
-// Exit status: 0 done; 2 bad arguments or deck (the message names the key);
+// Exit status: 0 done; 2 bad arguments or deck (the message names the key),
+// or a --restart file that is unreadable or was written for another app or
+// deck (nothing is written);
 // 4 the run failed mid-way (the message names the step, the particle and
-// the quantity; the last good state is written as snapshot and restart).
+// the quantity; the last good state is written as snapshot and restart), or
+// before step 1 in the first neighbour selection (a candidate overflow from
+// [neighbors] initial_radius; only summary.json is written, see
+// apps/common/initial_neighbors.hpp).
 
 #include "noh_config.hpp"
 #include "noh_output.hpp"
@@ -20,6 +25,7 @@
 #include "app_main.hpp"
 #include "dual_run.hpp"
 #include "hydro_deck.hpp"
+#include "initial_neighbors.hpp"
 #include "restart_setup.hpp"
 
 #include <hullpoint/core/error.hpp>
@@ -78,15 +84,23 @@ int run(const noh_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   hullpoint::app::DualRunFiles<Geometry, Mem> files(
       app_name, opt.out, hullpoint::app::OutputSchedule(cfg.snapshot_interval, cfg.restart_interval), put_extra);
   if (opt.restart) {
-    const auto r = files.resume(*opt.restart, y);
-    hullpoint::app::check_setup(r, setup, cfg.deck);
-    energy_initial = r.scalar("energy_initial");
+    // An unreadable restart, or one for another app or deck, is bad input.
+    try {
+      const auto r = files.resume(*opt.restart, y, [&](const hullpoint::io::RestartData& file) {
+        hullpoint::app::check_setup(file, setup, cfg.deck);
+      });
+      energy_initial = r.scalar("energy_initial");
+    } catch (const hullpoint::Error& e) {
+      std::fprintf(stderr, "%s: %s\n", app_name, e.what());
+      return hullpoint::app::exit_bad_input;
+    }
   } else {
     auto init = hullpoint::noh::initial_state<Geometry>(space, cfg.setup);
     y.stress = init.stress;
     y.velocity = init.velocity;
     energy_initial = hullpoint::noh::total_energy(y.stress, y.velocity);
-    hullpoint::initialize_dual_neighbors(space, y, params, cfg.setup.spacing);
+    const auto failure = hullpoint::app::initial_neighbors(space, y, params, cfg.setup.spacing);
+    if (!failure.empty()) return hullpoint::app::initial_failure(app_name, space, y, cfg.deck, failure, opt.out);
     // The growth cap turns a deck's dt_initial into the first step's bound.
     if (cfg.dt_initial > 0.0) y.dt_last = cfg.dt_initial / cfg.hydro.growth_cap;
   }

@@ -4,6 +4,7 @@
 #include <hullpoint/core/geometry.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 namespace noh_app {
 
@@ -12,7 +13,8 @@ using hullpoint::io::Deck;
 const std::vector<std::string>& deck_keys() {
   static const std::vector<std::string> keys = hullpoint::app::with_hydro_deck_keys(
       {"problem.geometry", "problem.title", "mesh.spacing", "mesh.extent", "gas.gamma", "gas.rho0",
-       "gas.inflow_speed", "time.t_end", "time.dt_initial", "time.max_steps", "output.snapshot_interval",
+       "gas.inflow_speed", "time.t_end", "time.dt_initial", "time.max_steps",
+       "time.dt_floor", "output.snapshot_interval",
        "output.restart_interval"});
   return keys;
 }
@@ -62,6 +64,13 @@ Config read_config(const Deck& deck) {
   c.t_end = io::require_positive(deck, "time.t_end");
   c.dt_initial = io::require_positive(deck, "time.dt_initial", 0.0);
   c.max_steps = io::require_positive_integer(deck, "time.max_steps", c.max_steps);
+  c.hydro.dt_floor = io::require_positive(deck, "time.dt_floor", c.hydro.dt_floor);
+  if (c.dt_initial > 0.0 && c.dt_initial < c.hydro.dt_floor) {  // the first step would stop the run
+    char floor[32];
+    std::snprintf(floor, sizeof floor, "%g", c.hydro.dt_floor);
+    deck.fail("time.dt_initial", "must be >= the time-step floor " + Deck::describe_key("time.dt_floor") + " = " +
+                                 floor + (deck.has("time.dt_floor") ? "" : " (default)"));
+  }
 
   c.snapshot_interval = io::require_nonnegative(deck, "output.snapshot_interval");
   c.restart_interval = io::require_nonnegative(deck, "output.restart_interval");

@@ -13,6 +13,7 @@
 //   [time]      t_end > 0 (us)                                   required
 //               dt_initial > 0 (us)                              optional (automatic)
 //               max_steps > 0                                    optional (10000000)
+//               dt_floor > 0 (us), <= dt_initial: a step below it stops the run   optional (1e-9)
 //   [output]    snapshot_interval >= 0 (us; 0: first and last only)   required
 //               restart_interval  >= 0 (us; 0: at the end only)       required
 //

@@ -12,15 +12,21 @@
 // under J2 plasticity with Johnson-Cook flow stress; everything it carries
 // between steps is in the restart file, so a restarted run repeats the
 // original bit for bit.
-// Exit status: 0 done; 2 bad arguments or deck (the message names the key);
+// Exit status: 0 done; 2 bad arguments or deck (the message names the key),
+// or a --restart file that is unreadable or was written for another app or
+// deck (nothing is written);
 // 4 the run failed mid-way (the message names the step, the particle and
-// the quantity; the last good state is written as snapshot and restart).
+// the quantity; the last good state is written as snapshot and restart), or
+// before step 1 in the first neighbour selection (a candidate overflow from
+// [neighbors] initial_radius; only summary.json is written, see
+// apps/common/initial_neighbors.hpp).
 
 #include "taylor_config.hpp"
 #include "taylor_output.hpp"
 
 #include "app_main.hpp"
 #include "dual_run.hpp"
+#include "initial_neighbors.hpp"
 #include "restart_setup.hpp"
 
 #include <hullpoint/core/error.hpp>
@@ -88,15 +94,23 @@ int run(const taylor_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   hullpoint::app::DualRunFiles<Geometry, Mem> files(
       app_name, opt.out, hullpoint::app::OutputSchedule(cfg.snapshot_interval, cfg.restart_interval), put_extra);
   if (opt.restart) {
-    const auto r = files.resume(*opt.restart, y);
-    hullpoint::app::check_setup(r, setup, cfg.deck);
-    kinetic_initial = r.scalar("kinetic_energy_initial");
+    // An unreadable restart, or one for another app or deck, is bad input.
+    try {
+      const auto r = files.resume(*opt.restart, y, [&](const hullpoint::io::RestartData& file) {
+        hullpoint::app::check_setup(file, setup, cfg.deck);
+      });
+      kinetic_initial = r.scalar("kinetic_energy_initial");
+    } catch (const hullpoint::Error& e) {
+      std::fprintf(stderr, "%s: %s\n", app_name, e.what());
+      return hullpoint::app::exit_bad_input;
+    }
   } else {
     auto init = hullpoint::taylor::initial_state<Geometry>(space, cfg.setup, cfg.eos);
     y.stress = init.stress;
     y.velocity = init.velocity;
     kinetic_initial = hullpoint::taylor::kinetic_energy(y.velocity);
-    hullpoint::initialize_dual_neighbors(space, y, params, cfg.setup.spacing);
+    const auto failure = hullpoint::app::initial_neighbors(space, y, params, cfg.setup.spacing);
+    if (!failure.empty()) return hullpoint::app::initial_failure(app_name, space, y, cfg.deck, failure, opt.out);
     // The growth cap turns a deck's dt_initial into the first step's bound.
     if (cfg.dt_initial > 0.0) y.dt_last = cfg.dt_initial / cfg.hydro.growth_cap;
   }

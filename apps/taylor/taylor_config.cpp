@@ -3,6 +3,7 @@
 #include <hullpoint/core/error.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 namespace taylor_app {
 
@@ -18,7 +19,7 @@ const std::vector<std::string>& deck_keys() {
         "strength.m", "strength.reference_strain_rate_per_s", "strength.room_temperature_K",
         "strength.melt_temperature_K", "strength.specific_heat_J_kg_K", "strength.taylor_quinney",
         "strength.return_mapping",
-        "time.t_max_us", "time.rest_fraction", "time.dt_initial_us", "time.max_steps",
+        "time.t_max_us", "time.rest_fraction", "time.dt_initial_us", "time.max_steps", "time.dt_floor_us",
         "output.snapshot_interval_us", "output.restart_interval_us",
         "experiment.final_length_cm", "experiment.footprint_radius_cm"});
   return keys;
@@ -81,6 +82,13 @@ Config read_config(const Deck& deck) {
   if (!(c.rest_fraction > 0.0 && c.rest_fraction < 1.0)) deck.fail("time.rest_fraction", "must be in (0, 1)");
   c.dt_initial = io::require_positive(deck, "time.dt_initial_us", 0.0);
   c.max_steps = io::require_positive_integer(deck, "time.max_steps", c.max_steps);
+  c.hydro.dt_floor = io::require_positive(deck, "time.dt_floor_us", c.hydro.dt_floor);
+  if (c.dt_initial > 0.0 && c.dt_initial < c.hydro.dt_floor) {  // the first step would stop the run
+    char floor[32];
+    std::snprintf(floor, sizeof floor, "%g", c.hydro.dt_floor);
+    deck.fail("time.dt_initial_us", "must be >= the time-step floor " + Deck::describe_key("time.dt_floor_us") +
+                                        " = " + floor + (deck.has("time.dt_floor_us") ? "" : " (default)"));
+  }
 
   c.snapshot_interval = io::require_nonnegative(deck, "output.snapshot_interval_us");
   c.restart_interval = io::require_nonnegative(deck, "output.restart_interval_us");

@@ -22,6 +22,7 @@
 //                  this fraction of its initial value            optional (0.005)
 //                dt_initial_us > 0                               optional (automatic)
 //                max_steps > 0                                   optional (10000000)
+//                dt_floor_us > 0, <= dt_initial_us: a step below it stops the run   optional (1e-9)
 //   [output]     snapshot_interval_us >= 0, restart_interval_us >= 0   required
 //   [experiment] final_length_cm > 0, footprint_radius_cm > 0    optional (for comparison)
 //

@@ -107,7 +107,7 @@ PointTable parse_point_csv(std::istream& in, const std::string& name) {
       errno = 0;
       char* end = nullptr;
       const double v = std::strtod(f.c_str(), &end);
-      if (end == f.c_str() || *end != '\0')
+      if (end == f.c_str() || end != f.c_str() + f.size())  // junk after the number, or an embedded NUL byte
         throw Error(at(name, line_number, c + 1, headers[c]) + ": \"" + f + "\" is not a number");
       if (!std::isfinite(v))
         throw Error(at(name, line_number, c + 1, headers[c]) + ": \"" + f + "\" is not a finite number");

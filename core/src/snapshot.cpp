@@ -251,12 +251,13 @@ void number_attribute(hid_t object, const char* name, T value, hid_t type, const
   check(H5Awrite(attr.get(), type, &value), "cannot write attribute " + std::string(name) + " in " + file);
 }
 
-// A double dataset of shape (n) or (n, m), row-major values.
+// A double dataset of shape (n) or (n, m), row-major values; dcpl: its
+// creation properties.
 hid_t write_dataset(hid_t group, const std::string& name, const std::vector<double>& values, hsize_t n, hsize_t m,
-                    bool rank2, const std::string& file) {
+                    bool rank2, hid_t dcpl, const std::string& file) {
   const hsize_t dims[2] = {n, m};
   Handle space(H5Screate_simple(rank2 ? 2 : 1, dims, nullptr), H5Sclose, "HDF5 dataspace for " + name + " in " + file);
-  const hid_t set = H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t set = H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl, H5P_DEFAULT);
   if (set < 0) throw Error("cannot create dataset " + name + " in " + file);
   if (!values.empty() && H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0) {
     H5Dclose(set);
@@ -280,16 +281,22 @@ std::vector<char> hdf5_image(const std::filesystem::path& file_path, const Snaps
   number_attribute(h5.get(), "time", snapshot.time, H5T_NATIVE_DOUBLE, file);
   number_attribute(h5.get(), "step", static_cast<long long>(snapshot.step), H5T_NATIVE_LLONG, file);
   number_attribute(h5.get(), "dim", snapshot.sets.front().dim(), H5T_NATIVE_INT, file);
+  // HDF5 stamps each object with its creation time unless told not to:
+  // without the stamps the same snapshot is the same bytes (determinism).
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, "HDF5 group creation list for " + file);
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "HDF5 dataset creation list for " + file);
+  check(H5Pset_obj_track_times(gcpl.get(), 0), "HDF5 group times for " + file);
+  check(H5Pset_obj_track_times(dcpl.get(), 0), "HDF5 dataset times for " + file);
   for (const auto& s : snapshot.sets) {
-    Handle group(H5Gcreate2(h5.get(), s.name().c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+    Handle group(H5Gcreate2(h5.get(), s.name().c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose,
                  "cannot create group " + s.name() + " in " + file);
     const auto n = static_cast<hsize_t>(s.size());
     number_attribute(group.get(), "n", static_cast<long long>(n), H5T_NATIVE_LLONG, file);
-    H5Dclose(write_dataset(group.get(), "x", s.positions(), n, static_cast<hsize_t>(s.dim()), true, file));
+    H5Dclose(write_dataset(group.get(), "x", s.positions(), n, static_cast<hsize_t>(s.dim()), true, dcpl.get(), file));
     for (const auto& f : s.fields()) {
       const std::string where = s.name() + "/" + f.name;
       Handle set(write_dataset(group.get(), f.name, f.values, n, static_cast<hsize_t>(f.components),
-                               f.kind != FieldKind::scalar, file),
+                               f.kind != FieldKind::scalar, dcpl.get(), file),
                  H5Dclose, where);
       string_attribute(set.get(), "kind", kind_name(f.kind), file);
       if (!f.component_names.empty()) string_attribute(set.get(), "components", f.component_names, file);

@@ -11,10 +11,28 @@
 
 namespace hullpoint::test {
 
+// This process's scratch folders, removed when the process exits normally
+// (ctest runs one process per case, so /tmp does not fill up).
+class ScratchRoot {
+ public:
+  static const std::filesystem::path& path() {
+    static const ScratchRoot root;
+    return root.path_;
+  }
+  ~ScratchRoot() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+
+ private:
+  ScratchRoot()
+      : path_(std::filesystem::temp_directory_path() / ("hullpoint-test-" + std::to_string(::getpid()))) {}
+  std::filesystem::path path_;
+};
+
 // A fresh, empty folder per test (and per process).
 inline std::filesystem::path scratch_dir(const std::string& suite, const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("hullpoint-test-" + suite + "-" + std::to_string(::getpid())) / name;
+  const auto dir = ScratchRoot::path() / suite / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -1,6 +1,8 @@
 // summary.json (the common fields DESIGN.md fixes, atomic write, a missing
 // field refused) and the progress line (at most once per interval, silent
 // when quiet, a linear estimate of the time left).
+#include "io_test_support.hpp"
+
 #include <hullpoint/core/error.hpp>
 #include <hullpoint/io/json_summary.hpp>
 #include <hullpoint/io/progress.hpp>
@@ -13,18 +15,12 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("hullpoint-test-summary-" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return hullpoint::test::scratch_dir("summary", name); }
 
 hullpoint::io::RunSummary run() {
   hullpoint::io::RunSummary s;

@@ -38,5 +38,27 @@ if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_noh_app.py $<TARGET_FILE:hullpoint-noh>
               ${PROJECT_SOURCE_DIR}/apps/noh ${CMAKE_CURRENT_BINARY_DIR}/noh_app ${_case})
   endforeach()
-  set_tests_properties(noh_app_refinement PROPERTIES TIMEOUT 1200)
+  # The 2x run takes ~3 min in Release on 2 cores, ~10 times longer unoptimised and sanitized.
+  if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+    set_tests_properties(noh_app_refinement PROPERTIES TIMEOUT 7200)
+  else()
+    set_tests_properties(noh_app_refinement PROPERTIES TIMEOUT 1200)
+  endif()
+  # The short restart run is the app run of the sanitizer job (ctest -L smoke).
+  set_tests_properties(noh_app_restart PROPERTIES LABELS smoke)
+endif()
+# Issue 9: hullpoint-noh killed at several moments, every file it left
+# checked (crash_safe_output); the apps' results with 1 and 2 threads and
+# with permuted input compared bit for bit (determinism_*).
+if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
+  set(_v ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME crash_safe_output COMMAND /usr/bin/python3 ${_v}/check_crash_safe.py $<TARGET_FILE:hullpoint-noh>
+                                          ${_v}/noh-rz-small.toml ${CMAKE_CURRENT_BINARY_DIR}/crash_safe)
+  add_test(NAME determinism_noh_threads COMMAND /usr/bin/python3 ${_v}/check_determinism.py noh_threads
+                                        $<TARGET_FILE:hullpoint-noh> ${_v}/noh-rz-small.toml ${CMAKE_CURRENT_BINARY_DIR}/determinism_noh)
+  set_tests_properties(crash_safe_output PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+if(HULLPOINT_ENABLE_APPS AND NOT HULLPOINT_HAS_CUDA)
+  add_test(NAME determinism_neighbors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.py neighbors
+                                      $<TARGET_FILE:hullpoint-neighbors> ${CMAKE_CURRENT_BINARY_DIR}/determinism_neighbors)
 endif()

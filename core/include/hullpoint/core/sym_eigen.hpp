@@ -3,8 +3,15 @@
 // eigenvalues in descending order, eigenvectors in the columns of R.
 // 2x2 in closed form; 3x3 by cyclic Jacobi, which stays accurate for
 // repeated and nearly repeated eigenvalues where analytic formulas lose digits.
+// Both work on A scaled by a power of two that brings its largest entry into
+// [1, 2): exact, so results are unchanged wherever the squares and products
+// of the entries stay in range, and entries beyond about 1e+-77 (whose
+// determinant or sum of squares would overflow or underflow) still decompose.
 
 #include <hullpoint/core/mat.hpp>
+
+#include <cstdint>
+#include <cstring>
 
 namespace hullpoint {
 
@@ -34,10 +41,26 @@ KOKKOS_INLINE_FUNCTION void sort_descending(SymEigen<D>& e) {
   }
 }
 
+// 2^-e where 2^e <= m < 2^(e+1), for a positive normal m (clamped so that it
+// stays a normal number); 1 for zero, subnormal, infinite or NaN m.
+KOKKOS_INLINE_FUNCTION double inverse_binade(double m) {
+  std::uint64_t bits;
+  memcpy(&bits, &m, sizeof bits);
+  const int biased = static_cast<int>((bits >> 52) & 0x7FF);
+  if (biased == 0 || biased == 0x7FF) return 1.0;
+  const int inverse = 2046 - biased < 1 ? 1 : 2046 - biased;
+  bits = static_cast<std::uint64_t>(inverse) << 52;
+  double r;
+  memcpy(&r, &bits, sizeof r);
+  return r;
+}
+
 }  // namespace detail
 
 KOKKOS_INLINE_FUNCTION SymEigen<2> sym_eigen(const Mat<2>& A) {
-  const double a = A(0, 0), d = A(1, 1), b = 0.5 * (A(0, 1) + A(1, 0));
+  const double b0 = 0.5 * (A(0, 1) + A(1, 0));
+  const double k = detail::inverse_binade(math::max(math::max(math::abs(A(0, 0)), math::abs(A(1, 1))), math::abs(b0)));
+  const double a = k * A(0, 0), d = k * A(1, 1), b = k * b0;
   const double mean = 0.5 * (a + d);
   const double r = math::hypot(0.5 * (a - d), b);
   // The larger-magnitude root is accurate; get the other from the determinant.
@@ -48,7 +71,7 @@ KOKKOS_INLINE_FUNCTION SymEigen<2> sym_eigen(const Mat<2>& A) {
   const double theta = 0.5 * math::atan2(2.0 * b, a - d);
   const double c = math::cos(theta), s = math::sin(theta);
   SymEigen<2> e;
-  e.lambda = Vec<2>{{l1, l2}};
+  e.lambda = Vec<2>{{l1 / k, l2 / k}};
   e.R(0, 0) = c;  e.R(0, 1) = -s;
   e.R(1, 0) = s;  e.R(1, 1) = c;
   if (l2 > l1) detail::sort_descending(e);
@@ -57,8 +80,14 @@ KOKKOS_INLINE_FUNCTION SymEigen<2> sym_eigen(const Mat<2>& A) {
 
 KOKKOS_INLINE_FUNCTION SymEigen<3> sym_eigen(const Mat<3>& A) {
   Mat<3> a;
+  double amax = 0.0;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) a(r, c) = 0.5 * (A(r, c) + A(c, r));
+    for (int c = 0; c < 3; ++c) {
+      a(r, c) = 0.5 * (A(r, c) + A(c, r));
+      amax = math::max(amax, math::abs(a(r, c)));
+    }
+  const double k = detail::inverse_binade(amax);
+  a *= k;
   SymEigen<3> e;
   e.R = Mat<3>::identity();
   double scale = 0.0;
@@ -95,7 +124,7 @@ KOKKOS_INLINE_FUNCTION SymEigen<3> sym_eigen(const Mat<3>& A) {
       }
     }
   }
-  e.lambda = Vec<3>{{a(0, 0), a(1, 1), a(2, 2)}};
+  e.lambda = Vec<3>{{a(0, 0) / k, a(1, 1) / k, a(2, 2) / k}};
   detail::sort_descending(e);
   return e;
 }

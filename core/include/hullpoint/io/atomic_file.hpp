@@ -3,6 +3,7 @@
 // beside the target and renamed into place, so an interrupted run never
 // leaves a truncated file under the final name.
 
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <ostream>
@@ -20,5 +21,12 @@ void commit_file(const std::filesystem::path& temporary, const std::filesystem::
 // Calls write(stream) on a temporary file, flushes, then renames it onto
 // target. On any failure the temporary is removed and hullpoint::Error thrown.
 void write_file_atomically(const std::filesystem::path& target, const std::function<void(std::ostream&)>& write);
+
+// Removes the temporaries a killed process left in dir (not its
+// subfolders): files named as temporary_path_for names them,
+// ".NAME.partial.PID" (and the plot scripts' ".NAME.partial.PID.png"),
+// whose PID is no running process. Returns how many it removed; never
+// throws (a file it cannot remove stays).
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
 
 }  // namespace hullpoint::io

@@ -18,7 +18,11 @@
 //   7. stress-point rates (G2, G4, G6)
 // The stepper owns its workspace; a failed step throws hullpoint::Error
 // naming the step, the particle and the quantity, and leaves the state of
-// the last good step untouched.
+// the last good step untouched. A step fails on a non-finite field or fit,
+// a density that is not positive, a point that crossed a symmetry plane of
+// params.symmetry_planes (detail/state_checks.hpp), a time step below
+// params.dt_floor (naming the stress point that sets it), or a neighbour
+// selection that overflows its candidate capacity.
 
 #include <hullpoint/core/error.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>
@@ -32,6 +36,7 @@
 #include <hullpoint/kernels/mls_divergence.hpp>
 #include <hullpoint/kernels/mls_gradient.hpp>
 #include <hullpoint/kernels/tensor_viscosity.hpp>
+#include <hullpoint/kernels/viscous_time_step.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -92,7 +97,11 @@ class DualHydroStepper {
   double step(State& state, double t_end) {
     ScopedRegion region("hullpoint::dual_hydro_step");
     const std::string at = "step " + std::to_string(state.steps + 1) + " (t = " + std::to_string(state.t) + " us)";
-    refresh_dual_neighbors(space_, state, params_);
+    // The lists the last good step ended with: a failed step puts them back,
+    // since the restart file holds them and a resumed run refreshes from them.
+    const auto stress_to_vel = state.stress_to_vel;
+    const auto vel_to_stress = state.vel_to_stress;
+    refresh_dual_neighbors(space_, state, params_, at);  // leaves the state as it was when it throws
     save_start(state);
     try {
       evaluate_rates(state, r0_, at);
@@ -101,13 +110,21 @@ class DualHydroStepper {
       evaluate_rates(state, r1_, at);
       advance(state, dt, true);   // corrector: Y^n+1 = Y^n + dt/2 (R(Y^n) + R(Y*))
       detail::require_valid_state<Geometry>(space_, state, at);
+      detail::require_inside_domain(space_, state, params_.symmetry_planes, at);
       finish_state(state);
       state.t = (t_end - state.t <= dt) ? t_end : state.t + dt;
       state.steps += 1;
       state.dt_last = dt;
       return dt;
     } catch (...) {
-      restore_start(state);  // the last good state stays, for its snapshot and restart file
+      // The last good state stays, for its snapshot and restart file: the
+      // evolved fields, the lists, and p, c as finish_state left them (the
+      // rates overwrote them with those of a stage).
+      restore_start(state);
+      state.stress_to_vel = stress_to_vel;
+      state.vel_to_stress = vel_to_stress;
+      equation_of_state(state.stress);
+      space_.fence();
       throw;
     }
   }
@@ -255,9 +272,21 @@ class DualHydroStepper {
     if (y.dt_last > 0.0) dt = std::min(dt, params_.growth_cap * y.dt_last);
     const double left = t_end - y.t;
     if (!(dt >= params_.dt_floor) && !(left < params_.dt_floor))
-      throw Error(at + ": time step " + std::to_string(dt) + " us fell below the floor " +
-                  std::to_string(params_.dt_floor) + " us (dt_floor)");
+      throw Error(at + ": time step " + detail::short_number(dt) + " us fell below the floor " +
+                  detail::short_number(params_.dt_floor) + " us (dt_floor); stress point " +
+                  std::to_string(time_step_limiter(y)) + " sets it");
     return std::min(dt, left);
+  }
+
+  // The stress point whose own (V9) limit is the step of time_step (the
+  // smallest index among equal limits); same preconditions.
+  int time_step_limiter(const State& y) const {
+    const detail::ViscousTimeStepKernel<D, VectorView<Mem>, VectorView<Mem>, ScalarView<Mem>, VectorView<Mem>,
+                                        VectorView<Mem>, Mem>
+        limit{y.stress.x,  u_s_, y.stress.c, mirrors_.x, mirrors_.u, mirrors_.list, params_.viscosity.a1,
+              params_.viscosity.a2, params_.viscosity.switch_tolerance * params_.viscosity.switch_tolerance,
+              params_.cfl};
+    return detail::smallest_limit_point(space_, y.stress.size(), limit, unlimited_time_step);
   }
 
   // Predictor Y^n + dt R0, or corrector Y^n + dt/2 (R0 + R1), from the

@@ -30,7 +30,7 @@ constexpr int dual_max_candidates() {
 template <class Geometry, class ExecSpace, class Mem>
 void select_dual_neighbors(const ExecSpace& space, DualHydroState<Geometry, Mem>& state,
                            const DualHydroParams& params, const NeighborList<Mem>& stress_candidates,
-                           const NeighborList<Mem>& vel_candidates, bool use_previous) {
+                           const NeighborList<Mem>& vel_candidates, bool use_previous, std::string at = {}) {
   constexpr int MaxC = dual_max_candidates<Geometry::dim>();
   InteriorHullParams to_vel = params.hull;
   to_vel.rank = RankRequirement::linear;  // velocity gradient through u_s (M8)
@@ -56,8 +56,9 @@ void select_dual_neighbors(const ExecSpace& space, DualHydroState<Geometry, Mem>
   NeighborList<Mem> s2v, v2s;
   select_interior_hull<MaxC>(space, state.stress.x, state.velocity.x, stress_candidates, to_vel, stress_inputs, s2v);
   select_interior_hull<MaxC>(space, state.velocity.x, state.stress.x, vel_candidates, to_stress, vel_inputs, v2s);
-  require_status_clear(s2v, neighbor_status::errors, "step " + std::to_string(state.steps) + ": stress point neighbors");
-  require_status_clear(v2s, neighbor_status::errors, "step " + std::to_string(state.steps) + ": velocity point neighbors");
+  if (at.empty()) at = "step " + std::to_string(state.steps);
+  require_status_clear(s2v, neighbor_status::errors, at + ": stress point neighbors");
+  require_status_clear(v2s, neighbor_status::errors, at + ": velocity point neighbors");
   state.stress_to_vel = s2v;
   state.vel_to_stress = v2s;
 }
@@ -80,14 +81,15 @@ void initialize_dual_neighbors(const ExecSpace& space, DualHydroState<Geometry, 
 }
 
 // Once per step: candidates from the walk through the previous lists (N1),
-// then the selection with the previous lists' anisotropy.
+// then the selection with the previous lists' anisotropy. `at` starts an
+// overflow's message (default "step <state.steps>").
 template <class Geometry, class ExecSpace, class Mem>
 void refresh_dual_neighbors(const ExecSpace& space, DualHydroState<Geometry, Mem>& state,
-                            const DualHydroParams& params) {
+                            const DualHydroParams& params, const std::string& at = {}) {
   ScopedRegion region("hullpoint::refresh_dual_neighbors");
   const auto sc = neighbors_of_neighbors(space, state.stress_to_vel, state.vel_to_stress);
   const auto vc = neighbors_of_neighbors(space, state.vel_to_stress, state.stress_to_vel);
-  detail::select_dual_neighbors(space, state, params, sc, vc, true);
+  detail::select_dual_neighbors(space, state, params, sc, vc, true, at);
 }
 
 }  // namespace hullpoint

@@ -10,14 +10,18 @@
 
 namespace hullpoint::detail::hull {
 
-// (N10): n_out = -sum_j n_ij / |sum_j n_ij| over the candidates with use[s].
-// False when the sum vanishes to rounding, i.e. the directions balance.
+// (N10): n_out = -sum_j n_ij / |sum_j n_ij| over the candidate slots
+// order[0..n) with use[s], summed in that (canonical) order so that the
+// round-off does not depend on list order. False when the sum vanishes to
+// rounding, i.e. the directions balance.
 template <int Dim>
-KOKKOS_INLINE_FUNCTION bool normal_from_candidates(const double (*x)[Dim], const bool* use, int n, double* nout) {
+KOKKOS_INLINE_FUNCTION bool normal_from_candidates(const double (*x)[Dim], const bool* use, const int* order, int n,
+                                                   double* nout) {
   double sum[Dim];
   for (int a = 0; a < Dim; ++a) sum[a] = 0.0;
   int count = 0;
-  for (int s = 0; s < n; ++s) {
+  for (int t = 0; t < n; ++t) {
+    const int s = order[t];
     if (!use[s]) continue;
     double r2 = 0.0;
     for (int a = 0; a < Dim; ++a) r2 += x[s][a] * x[s][a];

@@ -239,6 +239,12 @@ KOKKOS_INLINE_FUNCTION Outcome select_3d(const double (*y)[3], const double* yno
         H.fa[f][k] = -1;
         for (int r = 0; r < 4; ++r)
           if (r != q && find_edge(H, faces[r], v, u) >= 0) H.fa[f][k] = faces[r];
+        // Each face is oriented by its own triple product; on a nearly flat
+        // simplex round-off can flip one, and the faces no longer close up.
+        if (H.fa[f][k] < 0) {
+          out.failed = true;
+          return out;
+        }
       }
     for (int q = 0; q < 4; ++q) H.vertex[tv[q]] = true;
   }

@@ -124,8 +124,10 @@ struct SelectInteriorHull {
     for (int a = 0; a < Dim; ++a)
       if (!math::isfinite(xi[a])) return not_finite;
 
-    // Candidates: finite offsets, never i itself.
+    // Candidates: finite offsets, never i itself. Past MaxC the scan goes
+    // on for non-finite entries, so the status does not depend on list order.
     const int c0 = candidates.offsets(i), c1 = candidates.offsets(i + 1);
+    bool overflowed = false;
     for (int k = 0; k < c1 - c0; ++k) {
       const int j = candidates.indices(c0 + k);
       if (collocated && j == i) continue;
@@ -139,20 +141,48 @@ struct SelectInteriorHull {
         st |= not_finite;
         continue;
       }
-      if (n == MaxC) return st | overflow;
+      if (n == MaxC) {
+        overflowed = true;
+        continue;
+      }
       for (int a = 0; a < Dim; ++a) w.x[n][a] = rel[a];
       w.pos[n] = k;
       w.src[n] = j;
       ++n;
     }
+    if (overflowed) return st | overflow;
 
     // Scaled frame from the previous neighbors (N2-N4).
     ScaledFrame<Dim> frame = isotropic_frame<Dim>();
     if (has_previous) {
+      // Summed in ascending source index, so that the round-off of A does
+      // not depend on the list's order; a selection's own output is sorted
+      // already and takes the single pass.
+      const int p0 = previous.offsets(i), p1 = previous.offsets(i + 1);
+      bool ascending = true;
+      for (int k = p0 + 1; k < p1; ++k) ascending = ascending && previous.indices(k - 1) <= previous.indices(k);
       Mat<Dim> A = Mat<Dim>::zero();
       int count = 0;
-      for (int k = previous.offsets(i); k < previous.offsets(i + 1); ++k) {
-        const int j = previous.indices(k);
+      int k = p0, last = -1;
+      for (;;) {
+        int j = -1, times = 1;
+        if (ascending) {
+          if (k == p1) break;
+          j = previous.indices(k++);
+        } else {  // the next larger index and its multiplicity
+          times = 0;
+          for (int q = p0; q < p1; ++q) {
+            const int c = previous.indices(q);
+            if (c > last && (times == 0 || c < j)) {
+              j = c;
+              times = 1;
+            } else if (times > 0 && c == j) {
+              ++times;
+            }
+          }
+          if (times == 0) break;
+          last = j;
+        }
         if (collocated && j == i) continue;
         Vec<Dim> rel;
         bool finite = true;
@@ -164,8 +194,8 @@ struct SelectInteriorHull {
           st |= not_finite;
           continue;
         }
-        add_outer(A, 1.0, rel, rel);
-        ++count;
+        for (int t = 0; t < times; ++t) add_outer(A, 1.0, rel, rel);
+        count += times;
       }
       frame = blended_frame<Dim>(A, count, params.blend, params.blend_mean, params.scale_floor);
     }
@@ -195,7 +225,7 @@ struct SelectInteriorHull {
     int m = 0;
     for (int s = 0; s < n; ++s) {
       const double r2 = w.set.r[s] * scale2;
-      w.use[s] = r2 >= eps_c * eps_c;
+      w.use[s] = r2 > 0.0 && r2 >= eps_c * eps_c;  // x_i itself cannot be inverted, even with eps_c = 0
       w.hp[s] = -1;
       w.r[s] = 0.0;
       if (!w.use[s]) {
@@ -239,7 +269,7 @@ struct SelectInteriorHull {
           mirror_offset<Dim>(w.x[s], xi, g, m);
           apply_frame<Dim>(frame.M, scale, m, v);
           const double r = norm_of<Dim>(v);
-          if (r > 1.0 + 1e-12 || r < eps_c) continue;
+          if (r > 1.0 + 1e-12 || r < eps_c || !(r > 0.0)) continue;
           if (!push_point(w.set, v, -1)) return st | overflow;
         }
       }
@@ -257,6 +287,7 @@ struct SelectInteriorHull {
     const bool flagged = has_flags && (target_flags(i) & flags::boundary);
     if (params.shield_boundary && (flagged || surface_found) && !failed) {
       if (has_shielding) {
+        bool full = false;  // as for the candidates: the scan goes on for non-finite entries
         for (int k = shielding.offsets(i); k < shielding.offsets(i + 1); ++k) {
           const int b = shielding.indices(k);
           if (b == i) continue;
@@ -271,9 +302,11 @@ struct SelectInteriorHull {
             continue;
           }
           apply_frame<Dim>(frame.M, scale, rel, v);
-          if (norm_of<Dim>(v) < eps_c) continue;
-          if (!push_point(w.set, v, -1)) return st | overflow;
+          const double r = norm_of<Dim>(v);
+          if (r < eps_c || !(r > 0.0) || full) continue;
+          full = !push_point(w.set, v, -1);
         }
+        if (full) return st | overflow;
       }
       double nrm[Dim];
       bool have_normal = false;
@@ -281,7 +314,12 @@ struct SelectInteriorHull {
         for (int a = 0; a < Dim; ++a) nrm[a] = outward_normals(i, a);
         have_normal = normalize_normal<Dim>(nrm);
       }
-      if (!have_normal) have_normal = normal_from_candidates<Dim>(w.x, w.use, n, nrm);
+      if (!have_normal) {
+        int nd = 0;  // the candidate slots in canonical order (the set as the first pass sorted it)
+        for (int t = 0; t < n_pass_a; ++t)
+          if (w.set.source[w.set.sorted[t]] >= 0) w.by_distance[nd++] = w.set.source[w.set.sorted[t]];
+        have_normal = normal_from_candidates<Dim>(w.x, w.use, w.by_distance, nd, nrm);
+      }
       if (have_normal && params.add_ghost) {
         const double dg = ghost_distance(params.ghost_distance_factor, params.ghost_distance_literal,
                                          frame.has_tensor, frame.lambda_max, nearest);
@@ -296,7 +334,8 @@ struct SelectInteriorHull {
             mirror_offset<Dim>(g0, xi, g, m);
           }
           apply_frame<Dim>(frame.M, scale, m, v);
-          if (norm_of<Dim>(v) < eps_c) continue;
+          const double r = norm_of<Dim>(v);
+          if (r < eps_c || !(r > 0.0)) continue;
           if (!push_point(w.set, v, -1)) return st | overflow;
         }
       }

@@ -43,37 +43,63 @@ KOKKOS_INLINE_FUNCTION void add_weighted(const double* x, Mat<Dim>& B, double* m
   W += w;
 }
 
+// The offset of slot s seen through mirror group g (g = 0: itself); false
+// for an image at i itself, which carries nothing.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION bool fit_offset(const double* x, int g, const double* xi, double* v) {
+  double r2 = 0.0;
+  for (int a = 0; a < Dim; ++a) {
+    v[a] = (g & (1 << a)) ? -x[a] - 2.0 * xi[a] : x[a];
+    r2 += v[a] * v[a];
+  }
+  return g == 0 || r2 > 0.0;
+}
+
 // The fit sees the selected offsets and, where symmetry planes are active
 // (bit a of `planes`), their mirror images about the planes through the
-// origin of coordinates; xi is the target's position.
+// origin of coordinates; xi is the target's position. The sums run over the
+// slots in `order` (canonical order, by_distance below), so that their
+// round-off, and any decision at the threshold, never depends on list order.
 template <int Dim>
-KOKKOS_INLINE_FUNCTION bool rank_sufficient(const double (*x)[Dim], const bool* sel, int n, int planes,
-                                            const double* xi, RankRequirement req, double kappa_max) {
+KOKKOS_INLINE_FUNCTION bool rank_sufficient(const double (*x)[Dim], const int* order, int nd, const bool* sel,
+                                            int planes, const double* xi, RankRequirement req, double kappa_max) {
   if (req == RankRequirement::none) return true;
   Mat<Dim> B = Mat<Dim>::zero();
   double W = 0.0, m[Dim];
   for (int a = 0; a < Dim; ++a) m[a] = 0.0;
   int count = 0;
-  for (int s = 0; s < n; ++s) {
+  for (int t = 0; t < nd; ++t) {
+    const int s = order[t];
     if (!sel[s]) continue;
     for (int g = 0; g < (1 << Dim); ++g) {
-      if (g & ~planes) continue;
       double v[Dim];
-      for (int a = 0; a < Dim; ++a) v[a] = (g & (1 << a)) ? -x[s][a] - 2.0 * xi[a] : x[s][a];
-      double r2 = 0.0;
-      for (int a = 0; a < Dim; ++a) r2 += v[a] * v[a];
-      if (g != 0 && !(r2 > 0.0)) continue;  // an image at i itself carries nothing
+      if ((g & ~planes) || !fit_offset<Dim>(x[s], g, xi, v)) continue;
       add_weighted<Dim>(v, B, m, W);
       ++count;
     }
   }
   if (req == RankRequirement::linear) return count >= Dim && well_conditioned(B, kappa_max);
   if (count < Dim + 1) return false;
-  // C = B - W xbar xbar^T with xbar = m / W: each term of B has unit size,
-  // so the cancellation costs no more than the conditioning itself.
-  for (int a = 0; a < Dim; ++a)
-    for (int b = 0; b < Dim; ++b) B(a, b) -= m[a] * m[b] / W;
-  return well_conditioned(B, kappa_max);
+  // C = sum w (v - xbar)(v - xbar)^T, xbar = m / W, in a second pass: the
+  // one-pass B - W xbar xbar^T keeps no digits of C when the points cluster
+  // far from i (unit-size terms, C of the size of their spread squared).
+  double xbar[Dim];
+  for (int a = 0; a < Dim; ++a) xbar[a] = m[a] / W;
+  Mat<Dim> C = Mat<Dim>::zero();
+  for (int t = 0; t < nd; ++t) {
+    const int s = order[t];
+    if (!sel[s]) continue;
+    for (int g = 0; g < (1 << Dim); ++g) {
+      double v[Dim];
+      if ((g & ~planes) || !fit_offset<Dim>(x[s], g, xi, v)) continue;
+      double r2 = 0.0;
+      for (int a = 0; a < Dim; ++a) r2 += v[a] * v[a];
+      const double w = 1.0 / r2;
+      for (int a = 0; a < Dim; ++a)
+        for (int b = 0; b < Dim; ++b) C(a, b) += w * (v[a] - xbar[a]) * (v[b] - xbar[b]);
+    }
+  }
+  return well_conditioned(C, kappa_max);
 }
 
 // by_distance: the candidate slots in ascending |xi|; r: |xi| per slot;
@@ -86,7 +112,7 @@ KOKKOS_INLINE_FUNCTION int rank_fallback(const double (*x)[Dim], const int* by_d
                                          const int* group, bool* sel, int n, int planes, const double* xi,
                                          RankRequirement req, double kappa_max, double shell_tol, bool* keep,
                                          bool& enough) {
-  enough = rank_sufficient<Dim>(x, sel, n, planes, xi, req, kappa_max);
+  enough = rank_sufficient<Dim>(x, by_distance, nd, sel, planes, xi, req, kappa_max);
   if (enough) return 0;
   for (int s = 0; s < n; ++s) keep[s] = sel[s];
   int added = 0;
@@ -105,7 +131,7 @@ KOKKOS_INLINE_FUNCTION int rank_fallback(const double (*x)[Dim], const int* by_d
         }
       }
     }
-    enough = rank_sufficient<Dim>(x, sel, n, planes, xi, req, kappa_max);
+    enough = rank_sufficient<Dim>(x, by_distance, nd, sel, planes, xi, req, kappa_max);
   }
   if (!enough && added > 0) {
     for (int u = 0; u < nd; ++u) sel[by_distance[u]] = keep[by_distance[u]];

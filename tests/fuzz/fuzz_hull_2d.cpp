@@ -1,0 +1,6 @@
+// Fuzz target: per-particle Interior Hull selection in 2D (hull_fuzz.hpp).
+#include "hull_fuzz.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return hullpoint::fuzz::fuzz_interior_hull<2, 32>(data, size);
+}
