@@ -7,6 +7,7 @@
 // original bit for bit.
 
 #include "output_schedule.hpp"
+#include "restart_setup.hpp"
 
 #include <hullpoint/core/error.hpp>
 #include <hullpoint/io/json_summary.hpp>
@@ -22,6 +23,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace hullpoint::app {
 
@@ -63,6 +65,22 @@ class DualRunFiles {
     schedule_.get(r);
     series_.resume(y.steps);
     return r;
+  }
+
+  // resume with the app's setup check, as bad input: a restart that cannot
+  // be read, or one for another app or deck, prints its message and returns
+  // false, having changed and written nothing. read_extra(r) reads the
+  // app's own scalars under the same rule.
+  template <class ReadExtra>
+  bool resume_checked(const std::filesystem::path& file, State& y, const std::vector<SetupValue>& setup,
+                      const std::string& deck, ReadExtra&& read_extra) {
+    try {
+      read_extra(resume(file, y, [&](const io::RestartData& r) { check_setup(r, setup, deck); }));
+      return true;
+    } catch (const Error& e) {
+      std::fprintf(stderr, "%s: %s\n", app_.c_str(), e.what());
+      return false;
+    }
   }
 
   // The first snapshot and restart of a fresh run.

@@ -94,16 +94,8 @@ int run(const taylor_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   hullpoint::app::DualRunFiles<Geometry, Mem> files(
       app_name, opt.out, hullpoint::app::OutputSchedule(cfg.snapshot_interval, cfg.restart_interval), put_extra);
   if (opt.restart) {
-    // An unreadable restart, or one for another app or deck, is bad input.
-    try {
-      const auto r = files.resume(*opt.restart, y, [&](const hullpoint::io::RestartData& file) {
-        hullpoint::app::check_setup(file, setup, cfg.deck);
-      });
-      kinetic_initial = r.scalar("kinetic_energy_initial");
-    } catch (const hullpoint::Error& e) {
-      std::fprintf(stderr, "%s: %s\n", app_name, e.what());
-      return hullpoint::app::exit_bad_input;
-    }
+    const auto read_extra = [&](const hullpoint::io::RestartData& r) { kinetic_initial = r.scalar("kinetic_energy_initial"); };
+    if (!files.resume_checked(*opt.restart, y, setup, cfg.deck, read_extra)) return hullpoint::app::exit_bad_input;
   } else {
     auto init = hullpoint::taylor::initial_state<Geometry>(space, cfg.setup, cfg.eos);
     y.stress = init.stress;
