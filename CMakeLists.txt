@@ -14,6 +14,18 @@ else()
 endif()
 option(HULLPOINT_WARNINGS_AS_ERRORS "Treat warnings in hullpoint's own targets as errors" ${_hullpoint_werror_default})
 
+# Rebuilds (and CI's clean clones) reuse unchanged objects. The presets turn
+# it on; a consumer's own launcher always wins.
+option(HULLPOINT_CCACHE "Compile through ccache when it is installed" OFF)
+if(HULLPOINT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(HULLPOINT_CCACHE_PROGRAM ccache)
+  if(HULLPOINT_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER "${HULLPOINT_CCACHE_PROGRAM}")
+  else()
+    message(STATUS "hullpoint: HULLPOINT_CCACHE is on, but ccache is not installed; compiling without it")
+  endif()
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -46,6 +46,7 @@ debian_packages=(
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
   python3-matplotlib python3-h5py python3-numpy
   strace  # the crash-safety test kills runs inside chosen writes
+  ccache  # the presets compile through it (HULLPOINT_CCACHE)
 )
 
 apt_updated=0

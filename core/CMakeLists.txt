@@ -28,6 +28,8 @@ find_package(nlohmann_json 3 REQUIRED)
 target_include_directories(hullpoint_io PRIVATE $<TARGET_PROPERTY:tomlplusplus::tomlplusplus,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(hullpoint_io PUBLIC nlohmann_json::nlohmann_json)
 hullpoint_host_only_sources(src/deck.cpp)  # toml++ does not pass nvcc's front end
+# No Kokkos in these: nvcc would spend half a minute each on nothing.
+hullpoint_host_only_sources(src/atomic_file.cpp src/point_csv.cpp src/progress.cpp)
 set_property(SOURCE src/json_summary.cpp APPEND PROPERTY COMPILE_DEFINITIONS HULLPOINT_VERSION_STRING="${PROJECT_VERSION}")
 if(HULLPOINT_ENABLE_HDF5)
   # HDF5 stays behind hullpoint::io's compiled interface: its headers are

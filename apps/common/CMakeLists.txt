@@ -4,3 +4,4 @@ add_library(hullpoint_app_common STATIC app_options.cpp hydro_deck.cpp plot_scri
 target_link_libraries(hullpoint_app_common PUBLIC hullpoint::io)
 target_include_directories(hullpoint_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 hullpoint_warnings(hullpoint_app_common)
+hullpoint_host_only_sources(app_options.cpp plot_script.cpp)  # no Kokkos in them

@@ -10,6 +10,7 @@
 #include "restart_setup.hpp"
 
 #include <hullpoint/core/error.hpp>
+#include <hullpoint/io/atomic_file.hpp>
 #include <hullpoint/io/json_summary.hpp>
 #include <hullpoint/io/particle_restart.hpp>
 #include <hullpoint/io/particle_snapshot.hpp>
@@ -22,6 +23,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -83,8 +85,15 @@ class DualRunFiles {
     }
   }
 
-  // The first snapshot and restart of a fresh run.
-  void begin(const State& y) {
+  // The first snapshot and restart of a fresh run, after removing an
+  // earlier run's numbered snapshots and restarts from the folder: they
+  // would stand beside this run's, and snapshot.xmf would not list them.
+  void begin(const State& y, bool quiet) {
+    const std::size_t removed =
+        series_.clear() + io::remove_files_matching(dir_, std::regex(R"(restart_[0-9]+\.hprst)"));
+    if (removed > 0 && !quiet)
+      std::fprintf(stderr, "%s: removed %zu snapshot and restart files of an earlier run from %s\n", app_.c_str(),
+                   removed, dir_.c_str());
     snapshot(y);
     schedule_.start(y.t);
     restart(y);

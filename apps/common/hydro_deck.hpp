@@ -19,6 +19,7 @@
 // spacings in 2D, 3.3 in 3D) stops the run before step 1 with a message
 // naming the particle and "overflow" (exit_run_failed).
 
+#include <hullpoint/core/error.hpp>
 #include <hullpoint/io/deck.hpp>
 #include <hullpoint/kernels/dual_hydro.hpp>
 
@@ -53,6 +54,17 @@ std::vector<std::string> with_hydro_deck_keys(std::vector<std::string> app_keys)
 
 // Reads and checks the keys; `defaults` holds the optional keys' values.
 HydroDeck read_hydro_deck(const io::Deck& deck, const HydroDeck& defaults = {});
+
+// Fails on `key` (the spacing) when count() throws: a lattice too large to
+// index (kernels/problems/lattice_points.hpp), caught before any allocation.
+template <class Count>
+void require_lattice_fits(const io::Deck& deck, const std::string& key, const Count& count) {
+  try {
+    (void)count();
+  } catch (const Error& e) {
+    deck.fail(key, "is too fine (" + e.message() + ")");
+  }
+}
 
 // Every plane x_a = 0 as a symmetry plane: the Noh quadrant / octant; the
 // axis and the wall (rz), or x = 0, y = 0 and the wall (3D) of the Taylor rod.

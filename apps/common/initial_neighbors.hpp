@@ -28,9 +28,7 @@ std::string initial_neighbors(const ExecSpace& space, DualHydroState<Geometry, M
   try {
     initialize_dual_neighbors(space, y, params, spacing);
   } catch (const Error& e) {
-    std::string what = e.what();
-    const std::string prefix = "hullpoint: ";
-    if (what.compare(0, prefix.size(), prefix) == 0) what.erase(0, prefix.size());
+    const std::string& what = e.message();
     char radius[32];
     std::snprintf(radius, sizeof radius, "%g", params.initial_radius_factor);
     const bool overflow = what.find("overflow") != std::string::npos;

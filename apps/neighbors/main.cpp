@@ -42,12 +42,7 @@ std::string factor_text() {
   return buffer;
 }
 
-void report(const std::string& what) {
-  std::string message = what;
-  const std::string prefix = "hullpoint: ";
-  if (message.compare(0, prefix.size(), prefix) == 0) message.erase(0, prefix.size());
-  std::cerr << "hullpoint-neighbors: error: " << message << "\n";
-}
+void report(const std::string& message) { std::cerr << "hullpoint-neighbors: error: " << message << "\n"; }
 
 }  // namespace
 
@@ -111,7 +106,7 @@ int main(int argc, char* argv[]) {
     const auto summary = hullpoint::apps::run_neighbors(options);
     if (!quiet) std::cout << summary.line() << std::endl;
   } catch (const hullpoint::Error& e) {
-    report(e.what());
+    report(e.message());
     return exit_bad_input;
   } catch (const std::exception& e) {
     report(e.what());

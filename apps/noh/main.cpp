@@ -4,7 +4,8 @@
 // checks the whole deck before writing anything, builds the initial state
 // (or reads a restart), writes snapshots (DIR/snapshot_*.h5 + .xmf and the
 // series DIR/snapshot.xmf), restart files (DIR/restart_*.hprst),
-// DIR/profile.csv, DIR/profile.png and DIR/summary.json.
+// DIR/profile.csv, DIR/profile.png and DIR/summary.json. A fresh run (no
+// --restart) first removes the snapshots and restarts an earlier run left in DIR.
 //
 // The step is the library's DualHydroStepper (neighbors refreshed from the
 // previous lists, the rates of METHOD 6.6, the predictor-corrector G13);
@@ -98,7 +99,7 @@ int run(const noh_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   }
 
   const auto wall_start = std::chrono::steady_clock::now();
-  if (!opt.restart) files.begin(y);
+  if (!opt.restart) files.begin(y, opt.quiet);
   const std::int64_t first_step = y.steps;
   hullpoint::io::Progress progress(t, cfg.t_end, opt.quiet);
   hullpoint::DualHydroStepper<Geometry, Gas, Space> stepper(space, y, Gas{hullpoint::IdealGas{cfg.setup.gamma}},

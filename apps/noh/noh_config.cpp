@@ -55,6 +55,10 @@ Config read_config(const Deck& deck) {
   const double cells = c.setup.extent / c.setup.spacing;
   if (std::abs(cells - std::round(cells)) > 1e-9 * cells || std::round(cells) < 2)
     deck.fail("mesh.extent", "must be a whole number (at least 2) of " + deck.describe("mesh.spacing"));
+  hullpoint::app::require_lattice_fits(deck, "mesh.spacing", [&] {
+    return c.geometry == Geometry::spherical ? hullpoint::noh::stress_point_count<hullpoint::Cartesian3D>(c.setup)
+                                             : hullpoint::noh::stress_point_count<hullpoint::Planar2D>(c.setup);
+  });
 
   c.setup.gamma = io::require_greater(deck, "gas.gamma", 1.0);
   c.setup.rho0 = io::require_positive(deck, "gas.rho0");

@@ -6,7 +6,8 @@
 //   [problem]   geometry = "rz" | "cylindrical" | "spherical"   required
 //               title = "..."                                    optional
 //   [mesh]      spacing  > 0 (cm)                                required
-//               extent   > 0 (cm), a whole number (>= 2) of spacings
+//               extent   > 0 (cm), a whole number (>= 2) of spacings;
+//                        at most 33554432 stress points (lattice_points.hpp)
 //   [gas]       gamma > 1, rho0 > 0 (g/cm^3), inflow_speed > 0 (cm/us)   required
 //   [viscosity], [stabilization], [neighbors], [time] cfl and growth_cap:
 //               apps/common/hydro_deck.hpp (hourglass defaults 0: off)

@@ -6,7 +6,8 @@
 // whole deck before writing anything, builds the initial state (or reads a
 // restart), writes snapshots (DIR/snapshot_*.h5 + .xmf and the series
 // DIR/snapshot.xmf), restart files (DIR/restart_*.hprst), DIR/outline.csv,
-// DIR/outline.png and DIR/summary.json.
+// DIR/outline.png and DIR/summary.json. A fresh run (no --restart) first
+// removes the snapshots and restarts an earlier run left in DIR.
 //
 // The step is the library's DualHydroStepper with a Mie-Grueneisen solid
 // under J2 plasticity with Johnson-Cook flow stress; everything it carries
@@ -109,7 +110,7 @@ int run(const taylor_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   const double mass_initial = hullpoint::taylor::sum_of(y.stress.mass);
 
   const auto wall_start = std::chrono::steady_clock::now();
-  if (!opt.restart) files.begin(y);
+  if (!opt.restart) files.begin(y, opt.quiet);
   const std::int64_t first_step = y.steps;
   hullpoint::io::Progress progress(y.t, cfg.t_max, opt.quiet);
   hullpoint::DualHydroStepper<Geometry, Solid, Space> stepper(space, y, material(cfg), params);

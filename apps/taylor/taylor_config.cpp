@@ -46,32 +46,36 @@ Config read_config(const Deck& deck) {
 
   c.setup.radius = io::require_positive(deck, "rod.radius_cm");
   c.setup.length = io::require_positive(deck, "rod.length_cm");
-  c.setup.impact_speed = io::require_positive(deck, "rod.impact_speed_m_s") * units::m_s;
+  c.setup.impact_speed = io::require_positive_in(deck, "rod.impact_speed_m_s", units::m_s);
   c.setup.spacing = io::require_positive(deck, "mesh.spacing_cm");
   require_cells(deck, "rod.radius_cm", c.setup.radius, c.setup.spacing);
   require_cells(deck, "rod.length_cm", c.setup.length, c.setup.spacing);
+  hullpoint::app::require_lattice_fits(deck, "mesh.spacing_cm", [&] {
+    return c.geometry == Geometry::cartesian3d ? hullpoint::taylor::stress_point_count<hullpoint::Cartesian3D>(c.setup)
+                                               : hullpoint::taylor::stress_point_count<hullpoint::Axisymmetric2D>(c.setup);
+  });
 
   // Mie-Grueneisen: s <= 1 has no compressive Hugoniot (p_H never stiffens).
   c.eos.rho0 = io::require_positive(deck, "eos.rho0_g_cm3");
-  c.eos.c0 = io::require_positive(deck, "eos.c0_m_s") * units::m_s;
+  c.eos.c0 = io::require_positive_in(deck, "eos.c0_m_s", units::m_s);
   c.eos.s = io::require_greater(deck, "eos.s", 1.0);
   c.eos.gamma0 = io::require_nonnegative(deck, "eos.gamma0");
   c.setup.rho0 = c.eos.rho0;
 
-  c.shear_modulus = io::require_positive(deck, "strength.shear_modulus_GPa") * units::GPa;
-  c.flow.A = io::require_positive(deck, "strength.A_MPa") * units::MPa;
+  c.shear_modulus = io::require_positive_in(deck, "strength.shear_modulus_GPa", units::GPa);
+  c.flow.A = io::require_positive_in(deck, "strength.A_MPa", units::MPa);
   c.flow.B = io::require_nonnegative(deck, "strength.B_MPa") * units::MPa;
   c.flow.n = io::require_positive(deck, "strength.n");
   c.flow.C = io::require_nonnegative(deck, "strength.C");
   c.flow.m = io::require_positive(deck, "strength.m");
-  c.flow.rate0 = io::require_positive(deck, "strength.reference_strain_rate_per_s") * units::per_s;
+  c.flow.rate0 = io::require_positive_in(deck, "strength.reference_strain_rate_per_s", units::per_s);
   c.flow.T_room = io::require_positive(deck, "strength.room_temperature_K");
   c.flow.T_melt = io::require_positive(deck, "strength.melt_temperature_K");
   if (!(c.flow.T_melt > c.flow.T_room))
     deck.fail("strength.melt_temperature_K",
               "must be above the room temperature " + deck.describe("strength.room_temperature_K"));
   c.setup.T_room = c.flow.T_room;
-  c.c_p = io::require_positive(deck, "strength.specific_heat_J_kg_K") * units::J_kg_K;
+  c.c_p = io::require_positive_in(deck, "strength.specific_heat_J_kg_K", units::J_kg_K);
   c.chi = io::require_in_range(deck, "strength.taylor_quinney", 0.0, 1.0, c.chi);
   c.return_mapping =
       io::require_one_of(deck, "strength.return_mapping", {"implicit", "explicit_yield"}, c.return_mapping);

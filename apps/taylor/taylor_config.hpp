@@ -8,7 +8,8 @@
 //                title = "..."                                   optional
 //   [rod]        radius_cm > 0, length_cm > 0                    required
 //                impact_speed_m_s > 0 (toward the wall z = 0)    required
-//   [mesh]       spacing_cm > 0, at least 2 cells across the radius and along the rod
+//   [mesh]       spacing_cm > 0, at least 2 cells across the radius and along the rod,
+//                at most 33554432 stress points (lattice_points.hpp)
 //   [eos]        Mie-Grueneisen: rho0_g_cm3 > 0, c0_m_s > 0, s > 1, gamma0 >= 0   required
 //   [strength]   J2 + Johnson-Cook: shear_modulus_GPa > 0, A_MPa > 0, B_MPa >= 0,
 //                n > 0, C >= 0, m > 0, reference_strain_rate_per_s > 0,

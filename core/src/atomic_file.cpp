@@ -44,24 +44,29 @@ void write_file_atomically(const std::filesystem::path& target, const std::funct
   commit_file(temporary, target);
 }
 
-std::size_t remove_stale_temporaries(const std::filesystem::path& dir) {
-  static const std::regex pattern(R"(\..+\.partial\.([0-9]{1,9})(\.png)?)");
+std::size_t remove_files_matching(const std::filesystem::path& dir, const std::regex& name,
+                                  const std::function<bool(const std::smatch&)>& keep) {
   std::size_t removed = 0;
   std::error_code ec;
   std::filesystem::directory_iterator it(dir, ec), end;
   for (; !ec && it != end; it.increment(ec)) {
     std::smatch m;
-    std::error_code type;
-    const std::string name = it->path().filename().string();
-    if (!std::regex_match(name, m, pattern) || !it->is_regular_file(type)) continue;
-    const auto pid = static_cast<pid_t>(std::stol(m[1].str()));
-    // kill(pid, 0) probes without signalling: EPERM is a live process of
-    // another user, so only ESRCH marks the writer as gone.
-    if (pid == ::getpid() || pid <= 0 || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
-    std::error_code rm;
+    std::error_code type, rm;
+    const std::string file = it->path().filename().string();
+    if (!std::regex_match(file, m, name) || !it->is_regular_file(type) || (keep && keep(m))) continue;
     if (std::filesystem::remove(it->path(), rm)) ++removed;
   }
   return removed;
+}
+
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir) {
+  static const std::regex pattern(R"(\..+\.partial\.([0-9]{1,9})(\.png)?)");
+  return remove_files_matching(dir, pattern, [](const std::smatch& m) {
+    const auto pid = static_cast<pid_t>(std::stol(m[1].str()));
+    // kill(pid, 0) probes without signalling: EPERM is a live process of
+    // another user, so only ESRCH marks the writer as gone.
+    return pid == ::getpid() || pid <= 0 || ::kill(pid, 0) == 0 || errno != ESRCH;
+  });
 }
 
 }  // namespace hullpoint::io

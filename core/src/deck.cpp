@@ -287,6 +287,13 @@ double require_positive(const Deck& deck, const std::string& key, std::optional<
   return require_greater(deck, key, 0.0, fallback);
 }
 
+double require_positive_in(const Deck& deck, const std::string& key, double unit) {
+  const double v = require_positive(deck, key) * unit;
+  if (!(v > 0.0) || !std::isfinite(v))
+    deck.fail(key, "is out of range once converted to the code's units (times " + text(unit) + ")");
+  return v;
+}
+
 double require_nonnegative(const Deck& deck, const std::string& key, std::optional<double> fallback) {
   return require_at_least(deck, key, 0.0, fallback);
 }

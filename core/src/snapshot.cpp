@@ -389,6 +389,11 @@ void SnapshotSeries::resume(std::int64_t step) {
   write_series();
 }
 
+std::size_t SnapshotSeries::clear() {
+  entries_.clear();
+  return remove_files_matching(dir_, std::regex(prefix_ + "_[0-9]+\\.(h5|xmf)"));
+}
+
 void SnapshotSeries::write_series() const {
   write_file_atomically(series_path(), [&](std::ostream& out) {
     out << xdmf_head;

@@ -214,6 +214,11 @@ TEMPLATE_LIST_TEST_CASE("Noh setup refuses a domain that is not whole cells", "[
                     Catch::Contains("must be a whole number of cells"));
   setup.extent = 2.0;
   CHECK_THROWS_WITH(hullpoint::noh::lattice_cells(setup), Catch::Contains(">= 2"));
+  setup.extent = 20.0;
+  setup.spacing = 0.001;  // 20001^2 stress points: more than 2^31 / 64, where the int count used to wrap
+  CHECK_THROWS_WITH(hullpoint::noh::initial_state<hullpoint::Planar2D>(TestType(), setup),
+                    Catch::Contains("the stress points would be 4e+08, more than the 33554432 allowed"));
+  setup.spacing = 2.0;
   setup.extent = 100.0;
   setup.gamma = 1.0;
   CHECK_THROWS_WITH(hullpoint::noh::initial_state<hullpoint::Planar2D>(TestType(), setup), Catch::Contains("gamma > 1"));

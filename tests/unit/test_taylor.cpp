@@ -97,6 +97,15 @@ TEST_CASE("the Taylor setup names a rod too thin for the lattice", "[taylor][set
   CHECK_THROWS_WITH(hullpoint::taylor::lattice(s), Catch::Contains("radius"));
 }
 
+TEST_CASE("the Taylor setup refuses a lattice too large to index", "[taylor][setup]") {
+  auto s = paper_setup();
+  s.spacing = 1e-4;  // 3801 x 25401 stress points in rz: 9.7e7, past 2^31 / 64
+  CHECK_THROWS_WITH(hullpoint::taylor::stress_point_count<hullpoint::Axisymmetric2D>(s),
+                    Catch::Contains("the stress points would be 9.655e+07, more than the 33554432 allowed"));
+  s.spacing = 0.0038;  // 101 x 101 x 669 in 3D: 6.8e6, allowed
+  CHECK(hullpoint::taylor::stress_point_count<hullpoint::Cartesian3D>(s) == 101 * 101 * 669);
+}
+
 TEMPLATE_LIST_TEST_CASE("a short Taylor run keeps its invariants", "[taylor][step]", Backends) {
   using Space = TestType;
   using Mem = typename Space::memory_space;

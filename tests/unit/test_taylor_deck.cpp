@@ -95,6 +95,11 @@ TEST_CASE("each bad Taylor deck key is named", "[taylor][deck]") {
   fails("A_MPa", "A_MPa = 0.0", "[strength] A_MPa = 0 must be > 0");
   fails("B_MPa", "B_MPa = -1.0", "[strength] B_MPa = -1 must be >= 0");
   fails("specific_heat_J_kg_K", "specific_heat_J_kg_K = 0.0", "[strength] specific_heat_J_kg_K = 0 must be > 0");
+  // Positive, but 0 once converted (a subnormal times a unit below 1).
+  fails("shear_modulus_GPa", "shear_modulus_GPa = 5e-324", "is out of range once converted to the code's units");
+  fails("impact_speed_m_s", "impact_speed_m_s = 5e-324", "is out of range once converted to the code's units");
+  // A lattice too large to index: 3800 x 25400 cells.
+  fails("spacing_cm", "spacing_cm = 0.0001", "[mesh] spacing_cm = 0.0001 is too fine");
   // Melt temperature at or below room temperature.
   fails("melt_temperature_K", "melt_temperature_K = 200.0",
         "must be above the room temperature [strength] room_temperature_K = 294");

@@ -11,7 +11,8 @@ CASE is one of
                complete and the L1 density error falls with refinement
   restart      a short rz run restarted from a mid-run restart file ends
                with a restart file and profile identical byte for byte to
-               the uninterrupted run's
+               the uninterrupted run's; a shorter fresh run into the same
+               folder leaves none of the longer run's snapshots or restarts
 """
 
 import json
@@ -27,8 +28,9 @@ def fail(message):
     sys.exit(1)
 
 
-def run_deck(app, deck, out, *extra):
-    shutil.rmtree(out, ignore_errors=True)
+def run_deck(app, deck, out, *extra, fresh_folder=True):
+    if fresh_folder:
+        shutil.rmtree(out, ignore_errors=True)
     r = subprocess.run([app, "--deck", deck, "--out", out, "--quiet", *extra], capture_output=True, text=True)
     if r.returncode != 0:
         fail(f"{os.path.basename(deck)}: exit {r.returncode}: {r.stderr.strip()[-600:]}")
@@ -83,6 +85,15 @@ def case_restart(app, deck_dir, work):
         with open(os.path.join(full, name), "rb") as a, open(os.path.join(resumed, name), "rb") as b:
             if a.read() != b.read():
                 fail(f"{name} of the run restarted from {files[1]} differs from the uninterrupted run's")
+    # A shorter fresh run into the same folder replaces the longer run's
+    # numbered snapshots and restarts instead of standing beside them.
+    with open(deck, "w") as f:
+        f.write(re.sub(r"(?m)^t_end = .*$", "t_end = 2.0", text))
+    short = run_deck(app, deck, full, fresh_folder=False)
+    numbered = sorted(n for n in os.listdir(full) if re.fullmatch(r"(snapshot|restart)_[0-9]+\.(h5|xmf|hprst)", n))
+    later = [n for n in numbered if int(re.search(r"[0-9]+", n).group()) > short["steps"]]
+    if later or not numbered:
+        fail(f"after a shorter rerun ({short['steps']} steps) into {full}: {numbered}")
 
 
 def main():

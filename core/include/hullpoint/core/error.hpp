@@ -10,7 +10,12 @@ namespace hullpoint {
 
 class Error : public std::runtime_error {
  public:
-  explicit Error(const std::string& what) : std::runtime_error("hullpoint: " + what) {}
+  explicit Error(const std::string& what) : std::runtime_error("hullpoint: " + what), message_(what) {}
+  // what() without its "hullpoint: " prefix, for messages that quote it.
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string message_;
 };
 
 }  // namespace hullpoint

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <regex>
 #include <ostream>
 #include <string>
 
@@ -28,5 +29,11 @@ void write_file_atomically(const std::filesystem::path& target, const std::funct
 // whose PID is no running process. Returns how many it removed; never
 // throws (a file it cannot remove stays).
 std::size_t remove_stale_temporaries(const std::filesystem::path& dir);
+
+// Removes the regular files directly in dir whose whole name matches the
+// ECMAScript regex `name` and for which keep(name match) is false (no keep:
+// all of them). Returns how many it removed; never throws.
+std::size_t remove_files_matching(const std::filesystem::path& dir, const std::regex& name,
+                                  const std::function<bool(const std::smatch&)>& keep = {});
 
 }  // namespace hullpoint::io

@@ -68,6 +68,10 @@ class Deck {
 // A fallback makes the key optional; the fallback is not checked.
 double require_positive(const Deck& deck, const std::string& key, std::optional<double> fallback = std::nullopt);
 double require_nonnegative(const Deck& deck, const std::string& key, std::optional<double> fallback = std::nullopt);
+// A required positive value times `unit` (the deck's unit in the code's):
+// the product must stay positive and finite, where a subnormal value times a
+// small unit would round to 0.
+double require_positive_in(const Deck& deck, const std::string& key, double unit);
 double require_greater(const Deck& deck, const std::string& key, double bound,
                        std::optional<double> fallback = std::nullopt);  // > bound
 double require_at_least(const Deck& deck, const std::string& key, double bound,

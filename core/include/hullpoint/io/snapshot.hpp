@@ -155,6 +155,11 @@ class SnapshotSeries {
   // lists one consistent history. Rewrites the series file.
   void resume(std::int64_t step);
 
+  // Before a fresh run: removes the folder's <prefix>_<step>.h5 and .xmf,
+  // an earlier run's, which the new series would not list. Returns how many
+  // files went.
+  std::size_t clear();
+
   std::filesystem::path series_path() const;
   std::filesystem::path snapshot_path(std::int64_t step) const;
   std::size_t size() const { return entries_.size(); }

@@ -27,6 +27,7 @@
 #include <hullpoint/core/particles.hpp>
 #include <hullpoint/core/views.hpp>
 #include <hullpoint/kernels/materials/ideal_gas.hpp>
+#include <hullpoint/kernels/problems/lattice_points.hpp>
 
 #include <cmath>
 #include <string>
@@ -56,9 +57,11 @@ inline int lattice_cells(const Setup& s) {
                 " must be positive");
   const double ratio = s.extent / s.spacing;
   const double cells = std::round(ratio);
-  if (std::abs(ratio - cells) > 1e-9 * ratio || cells < 2 || cells > 1e6)
+  if (std::abs(ratio - cells) > 1e-9 * ratio || cells < 2)
     throw Error("Noh setup: extent " + std::to_string(s.extent) + " / spacing " + std::to_string(s.spacing) +
                 " must be a whole number of cells >= 2");
+  if (cells > 1e6)
+    throw Error("Noh setup: extent / spacing gives " + std::to_string(cells) + " cells per axis; at most 1e6 are allowed");
   return static_cast<int>(cells);
 }
 
@@ -81,14 +84,14 @@ double cell_volume(const double* lo, const double* hi) {
 
 template <class Geometry>
 int stress_point_count(const Setup& s) {
-  const int n = lattice_cells(s) + 1;
-  return Geometry::dim == 3 ? n * n * n : n * n;
+  const double n = lattice_cells(s) + 1.0;
+  return checked_lattice_points(Geometry::dim == 3 ? n * n * n : n * n, "Noh setup: the stress points");
 }
 
 template <class Geometry>
 int velocity_point_count(const Setup& s) {
-  const int n = lattice_cells(s);
-  return Geometry::dim == 3 ? n * n * n : n * n;
+  const double n = lattice_cells(s);
+  return checked_lattice_points(Geometry::dim == 3 ? n * n * n : n * n, "Noh setup: the velocity points");
 }
 
 // Builds the initial state in ExecSpace's memory space. Point order: the

@@ -32,6 +32,7 @@
 #include <hullpoint/core/particle_flags.hpp>
 #include <hullpoint/core/particles.hpp>
 #include <hullpoint/core/particles_copy.hpp>
+#include <hullpoint/kernels/problems/lattice_points.hpp>
 
 #include <array>
 #include <cmath>
@@ -95,16 +96,16 @@ template <class Geometry>
 int stress_point_count(const Setup& s) {
   require_taylor_geometry<Geometry>();
   const auto l = lattice(s);
-  const int section = Geometry::dim == 3 ? (l.n_r + 1) * (l.n_r + 1) : l.n_r + 1;
-  return section * (l.n_z + 1);
+  const double section = Geometry::dim == 3 ? (l.n_r + 1.0) * (l.n_r + 1.0) : l.n_r + 1.0;
+  return checked_lattice_points(section * (l.n_z + 1.0), "Taylor setup: the stress points");
 }
 
 template <class Geometry>
 int velocity_point_count(const Setup& s) {
   require_taylor_geometry<Geometry>();
   const auto l = lattice(s);
-  const int section = Geometry::dim == 3 ? l.n_r * l.n_r : l.n_r;
-  return section * l.n_z;
+  const double section = Geometry::dim == 3 ? 1.0 * l.n_r * l.n_r : l.n_r;
+  return checked_lattice_points(section * l.n_z, "Taylor setup: the velocity points");
 }
 
 namespace detail {
@@ -155,12 +156,12 @@ State<Geometry, typename ExecSpace::memory_space> initial_state(const ExecSpace&
       !(setup.T_room >= 0))
     throw Error("Taylor setup: rho0 > 0, a finite impact_speed >= 0 and T_room >= 0 are required");
   const Lattice l = lattice(setup);
+  // The counts first: they throw where the products below would overflow.
+  auto sp = make_stress_points<Geometry, Host>(stress_point_count<Geometry>(setup), "hullpoint::taylor::stress_host");
+  VelocityPoints<D, Host> vp(velocity_point_count<Geometry>(setup), "hullpoint::taylor::velocity_host");
   const int nr = l.n_r, nz = l.n_z;
   const int ns_section = D == 3 ? (nr + 1) * (nr + 1) : nr + 1;
   const int nv_section = D == 3 ? nr * nr : nr;
-
-  auto sp = make_stress_points<Geometry, Host>(stress_point_count<Geometry>(setup), "hullpoint::taylor::stress_host");
-  VelocityPoints<D, Host> vp(velocity_point_count<Geometry>(setup), "hullpoint::taylor::velocity_host");
 
   // z of node k (the top exactly at the length), the section position of node
   // (i, j), and the z-share of a node: half a cell at the wall and the top.
