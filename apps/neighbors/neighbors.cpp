@@ -7,6 +7,7 @@
 #include <hullpoint/core/neighbor_list.hpp>
 #include <hullpoint/core/particle_flags.hpp>
 #include <hullpoint/core/views.hpp>
+#include <hullpoint/io/atomic_file.hpp>
 #include <hullpoint/io/point_csv.hpp>
 #include <hullpoint/kernels/candidate_search.hpp>
 #include <hullpoint/kernels/interior_hull.hpp>
@@ -246,6 +247,9 @@ NeighborsSummary run_neighbors(const NeighborsOptions& options) {
   }
   summary.neighbors_mean = nt ? static_cast<double>(host.nnz()) / nt : 0.0;
 
+  // A killed earlier run's half-written output, under its temporary name.
+  const auto folder = std::filesystem::path(options.output).parent_path();
+  io::remove_stale_temporaries(folder.empty() ? std::filesystem::path(".") : folder);
   write_pair_csv(options.output, host);
   summary.seconds = timer.seconds();
   return summary;

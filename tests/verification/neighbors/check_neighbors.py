@@ -239,6 +239,22 @@ def case_missing_output(exe, tmp):
     print("missing_output: exit 2")
 
 
+def case_stale_temporaries(exe, tmp):
+    # A temporary of a writer that is gone is removed; one of a live process stays.
+    with open(os.path.join(tmp, "p.csv"), "w") as f:
+        f.write("x,y\n0,0\n1,0\n0,1\n1,1\n")
+    gone = subprocess.Popen(["true"])
+    gone.wait()
+    dead, live = f".out.csv.partial.{gone.pid}", f".out.csv.partial.{os.getpid()}"
+    for name in (dead, live):
+        with open(os.path.join(tmp, name), "w") as f:
+            f.write("i,j\n0,")
+    check_ok(run(exe, ["--input", "p.csv", "--output", "out.csv"], tmp))
+    left = sorted(os.listdir(tmp))
+    assert left == sorted(["p.csv", "out.csv", live]), left
+    print("stale_temporaries: removed " + dead)
+
+
 CASES = {
     "collocated_square": case_collocated_square,
     "staggered_square": case_staggered_square,
@@ -246,6 +262,7 @@ CASES = {
     "collocated_cubic": case_collocated_cubic,
     "boundary_columns": case_boundary_columns,
     "missing_output": case_missing_output,
+    "stale_temporaries": case_stale_temporaries,
 }
 
 
