@@ -35,6 +35,12 @@ inline std::string restart_file_name(std::int64_t step) {
   return buf;
 }
 
+// Matches every name restart_file_name makes.
+inline const std::regex& restart_file_pattern() {
+  static const std::regex pattern(R"(restart_[0-9]+\.hprst)");
+  return pattern;
+}
+
 template <class Geometry, class Mem>
 class DualRunFiles {
  public:
@@ -90,7 +96,7 @@ class DualRunFiles {
   // would stand beside this run's, and snapshot.xmf would not list them.
   void begin(const State& y, bool quiet) {
     const std::size_t removed =
-        series_.clear() + io::remove_files_matching(dir_, std::regex(R"(restart_[0-9]+\.hprst)"));
+        series_.clear() + io::remove_files_matching(dir_, restart_file_pattern());
     if (removed > 0 && !quiet)
       std::fprintf(stderr, "%s: removed %zu snapshot and restart files of an earlier run from %s\n", app_.c_str(),
                    removed, dir_.c_str());

@@ -1,9 +1,11 @@
 #pragma once
 // The most points one particle set of a problem setup may hold. Neighbour
-// lists index with 32-bit offsets and a target keeps up to 64 candidates
-// (select_interior_hull's default capacity), so 2^31 / 64 points can never
-// overflow a list. Counts are taken as doubles: a too fine spacing is then
-// reported, not wrapped around.
+// lists index with 32-bit offsets (build_neighbor_list refuses more than
+// 2^31 entries); 2^31 / 64 points keep a run's lists below that at the 2-D
+// candidate capacity of 64 and well inside int indices everywhere (3-D
+// candidate lists, up to 160 a point, then rely on build_neighbor_list's
+// check). Counts are taken as doubles: a too fine spacing is reported, not
+// wrapped around.
 
 #include <hullpoint/core/error.hpp>
 
