@@ -91,15 +91,22 @@ class DualRunFiles {
     }
   }
 
-  // The first snapshot and restart of a fresh run, after removing an
-  // earlier run's numbered snapshots and restarts from the folder: they
-  // would stand beside this run's, and snapshot.xmf would not list them.
-  void begin(const State& y, bool quiet) {
-    const std::size_t removed =
-        series_.clear() + io::remove_files_matching(dir_, restart_file_pattern());
+  // A fresh run's first act: removes an earlier run's outputs from the
+  // folder, its snapshots, restarts and the app's fixed-name files `named`
+  // (summary.json, the profile or outline), so that a run stopping before
+  // it writes its own never leaves them to pass for its results.
+  void clear_earlier_run(const std::vector<std::string>& named, bool quiet) {
+    std::size_t removed = series_.clear() + io::remove_files_matching(dir_, restart_file_pattern());
+    for (const auto& name : named) {
+      std::error_code ec;
+      removed += std::filesystem::remove(dir_ / name, ec) ? 1 : 0;
+    }
     if (removed > 0 && !quiet)
-      std::fprintf(stderr, "%s: removed %zu snapshot and restart files of an earlier run from %s\n", app_.c_str(),
-                   removed, dir_.c_str());
+      std::fprintf(stderr, "%s: removed %zu files of an earlier run from %s\n", app_.c_str(), removed, dir_.c_str());
+  }
+
+  // The first snapshot and restart of a fresh run (after clear_earlier_run).
+  void begin(const State& y) {
     snapshot(y);
     schedule_.start(y.t);
     restart(y);
@@ -121,9 +128,11 @@ class DualRunFiles {
     io::write_restart(restart_path(y.steps), r);
   }
 
-  // The last snapshot and restart (nothing is due after them).
+  // The last snapshot and restart (nothing is due after them). A step the
+  // schedule has just written (a run failing right after an interval
+  // output) keeps its snapshot.
   void finish(const State& y) {
-    snapshot(y);
+    if (series_.last_step() != y.steps) snapshot(y);
     schedule_.finish();
     restart(y);
   }

@@ -23,6 +23,11 @@ HydroDeck read_hydro_deck(const io::Deck& deck, const HydroDeck& defaults) {
   h.a1 = io::require_nonnegative(deck, "viscosity.a1");
   h.a2 = io::require_nonnegative(deck, "viscosity.a2");
   h.q1_form = io::require_one_of(deck, "viscosity.q1_form", {"symmetrized", "literal"}, defaults.q1_form);
+  // The stepper keeps Q in the packed symmetric stress; (V4) is not
+  // symmetric (only tensor_viscosity_full writes it).
+  if (h.q1_form == "literal")
+    deck.fail("viscosity.q1_form",
+              "is the non-symmetric (V4), and the dual stepper needs a symmetric Q: use \"symmetrized\"");
   h.q2_form =
       io::require_one_of(deck, "viscosity.q2_form", {"normalized", "continuous", "plain_sum"}, defaults.q2_form);
   h.hoop_q1 = deck.boolean("viscosity.hoop_q1", defaults.hoop_q1);
@@ -44,7 +49,7 @@ DualHydroParams hydro_params(const HydroDeck& h, std::uint32_t symmetry_planes) 
   DualHydroParams p;
   p.viscosity.a1 = h.a1;
   p.viscosity.a2 = h.a2;
-  p.viscosity.q1 = h.q1_form == "literal" ? Q1Form::literal : Q1Form::symmetrized;
+  p.viscosity.q1 = Q1Form::symmetrized;  // read_hydro_deck refuses "literal"
   p.viscosity.q2 = h.q2_form == "continuous" ? Q2Form::continuous
                    : h.q2_form == "plain_sum" ? Q2Form::plain_sum
                                               : Q2Form::normalized;

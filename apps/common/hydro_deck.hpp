@@ -3,7 +3,8 @@
 // reads the same way, and the stepper parameters they make:
 //
 //   [viscosity]  a1 >= 0, a2 >= 0                                required
-//                q1_form = "symmetrized" | "literal"              optional ("symmetrized")
+//                q1_form = "symmetrized"  optional ("symmetrized"; "literal",
+//                  the non-symmetric (V4), is refused: the stepper's Q is symmetric)
 //                q2_form = "normalized" | "continuous" | "plain_sum"   optional ("normalized")
 //                hoop_q1, hoop_q2 = true | false (rz hoop viscosity, METHOD 5.7)   optional (true)
 //   [stabilization] hourglass_linear >= 0, hourglass_quadratic >= 0   optional (1, 0; 0, 0: off)

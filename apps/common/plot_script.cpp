@@ -44,6 +44,9 @@ std::string exact_text(double v) {
 PlotOutcome run_plot_script(const std::filesystem::path& script, const std::filesystem::path& png,
                             const std::vector<std::string>& args, const std::filesystem::path& python) {
   PlotOutcome out;
+  // A figure that is not drawn leaves none: never an earlier run's.
+  std::error_code gone;
+  std::filesystem::remove(png, gone);
   if (::access(python.c_str(), X_OK) != 0) {
     out.message = png.string() + " not written: " + python.string() + " not found";
     return out;

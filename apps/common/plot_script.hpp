@@ -1,7 +1,8 @@
 #pragma once
 // PNG figures drawn by a Python script with /usr/bin/python3 and
 // matplotlib: a missing interpreter, matplotlib or script, or a failing
-// script, is reported and writes nothing, so a run never fails for its plot.
+// script, is reported and writes nothing (an earlier figure under the same
+// name is removed first), so a run never fails for its plot.
 
 #include <filesystem>
 #include <string>

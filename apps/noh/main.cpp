@@ -5,7 +5,7 @@
 // (or reads a restart), writes snapshots (DIR/snapshot_*.h5 + .xmf and the
 // series DIR/snapshot.xmf), restart files (DIR/restart_*.hprst),
 // DIR/profile.csv, DIR/profile.png and DIR/summary.json. A fresh run (no
-// --restart) first removes the snapshots and restarts an earlier run left in DIR.
+// --restart) first removes all of these that an earlier run left in DIR.
 //
 // The step is the library's DualHydroStepper (neighbors refreshed from the
 // previous lists, the rates of METHOD 6.6, the predictor-corrector G13);
@@ -92,6 +92,7 @@ int run(const noh_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
     y.stress = init.stress;
     y.velocity = init.velocity;
     energy_initial = hullpoint::noh::total_energy(y.stress, y.velocity);
+    files.clear_earlier_run({"summary.json", "profile.csv", "profile.png"}, opt.quiet);
     const auto failure = hullpoint::app::initial_neighbors(space, y, params, cfg.setup.spacing);
     if (!failure.empty()) return hullpoint::app::initial_failure(app_name, space, y, cfg.deck, failure, opt.out);
     // The growth cap turns a deck's dt_initial into the first step's bound.
@@ -99,7 +100,7 @@ int run(const noh_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   }
 
   const auto wall_start = std::chrono::steady_clock::now();
-  if (!opt.restart) files.begin(y, opt.quiet);
+  if (!opt.restart) files.begin(y);
   const std::int64_t first_step = y.steps;
   hullpoint::io::Progress progress(t, cfg.t_end, opt.quiet);
   hullpoint::DualHydroStepper<Geometry, Gas, Space> stepper(space, y, Gas{hullpoint::IdealGas{cfg.setup.gamma}},

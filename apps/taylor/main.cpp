@@ -7,7 +7,7 @@
 // restart), writes snapshots (DIR/snapshot_*.h5 + .xmf and the series
 // DIR/snapshot.xmf), restart files (DIR/restart_*.hprst), DIR/outline.csv,
 // DIR/outline.png and DIR/summary.json. A fresh run (no --restart) first
-// removes the snapshots and restarts an earlier run left in DIR.
+// removes all of these that an earlier run left in DIR.
 //
 // The step is the library's DualHydroStepper with a Mie-Grueneisen solid
 // under J2 plasticity with Johnson-Cook flow stress; everything it carries
@@ -102,6 +102,7 @@ int run(const taylor_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
     y.stress = init.stress;
     y.velocity = init.velocity;
     kinetic_initial = hullpoint::taylor::kinetic_energy(y.velocity);
+    files.clear_earlier_run({"summary.json", "outline.csv", "outline.png"}, opt.quiet);
     const auto failure = hullpoint::app::initial_neighbors(space, y, params, cfg.setup.spacing);
     if (!failure.empty()) return hullpoint::app::initial_failure(app_name, space, y, cfg.deck, failure, opt.out);
     // The growth cap turns a deck's dt_initial into the first step's bound.
@@ -110,7 +111,7 @@ int run(const taylor_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   const double mass_initial = hullpoint::taylor::sum_of(y.stress.mass);
 
   const auto wall_start = std::chrono::steady_clock::now();
-  if (!opt.restart) files.begin(y, opt.quiet);
+  if (!opt.restart) files.begin(y);
   const std::int64_t first_step = y.steps;
   hullpoint::io::Progress progress(y.t, cfg.t_max, opt.quiet);
   hullpoint::DualHydroStepper<Geometry, Solid, Space> stepper(space, y, material(cfg), params);

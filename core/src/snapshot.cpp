@@ -391,7 +391,7 @@ void SnapshotSeries::resume(std::int64_t step) {
 
 std::size_t SnapshotSeries::clear() {
   entries_.clear();
-  return remove_files_matching(dir_, std::regex(prefix_ + "_[0-9]+\\.(h5|xmf)"));
+  return remove_files_matching(dir_, std::regex(prefix_ + "(_[0-9]+\\.(h5|xmf)|\\.xmf)"));
 }
 
 void SnapshotSeries::write_series() const {

@@ -198,7 +198,7 @@ void check_hydro(const hullpoint::app::HydroDeck& h, const char* app) {
   HULLPOINT_FUZZ_CHECK(h.blend >= 0 && h.blend <= 1, app << ": blend " << h.blend << " was accepted");
   HULLPOINT_FUZZ_CHECK(h.cfl > 0 && h.cfl <= 1, app << ": cfl " << h.cfl << " was accepted");
   HULLPOINT_FUZZ_CHECK(h.growth_cap >= 1, app << ": growth_cap " << h.growth_cap << " was accepted");
-  HULLPOINT_FUZZ_CHECK((h.q1_form == "symmetrized" || h.q1_form == "literal") &&
+  HULLPOINT_FUZZ_CHECK(h.q1_form == "symmetrized" &&
                            (h.q2_form == "normalized" || h.q2_form == "continuous" || h.q2_form == "plain_sum"),
                        app << ": viscosity forms " << h.q1_form << ", " << h.q2_form << " were accepted");
 }

@@ -7,7 +7,9 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace {
 
@@ -449,3 +451,60 @@ TEMPLATE_LIST_TEST_CASE("Symmetry mirror images enclose targets on the planes", 
   CHECK(r.neighbors[inner] == find_points(velocity, {{2.5, 2.5}, {2.5, 3.5}, {3.5, 2.5}, {3.5, 3.5}}));
 }
 
+
+namespace {
+
+// kappa of the centred, W1-weighted moment matrix of the affine fit (M4)
+// over the selected sources of target 0, computed here independently.
+double affine_condition(const Cloud& target, const Cloud& sources, const std::vector<int>& selected) {
+  double W = 0.0, m[2] = {0.0, 0.0}, C[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
+  std::vector<std::array<double, 3>> d;  // offset and weight
+  for (int j : selected) {
+    const double x = sources[j][0] - target[0][0], y = sources[j][1] - target[0][1];
+    d.push_back({x, y, 1.0 / (x * x + y * y)});
+    W += d.back()[2];
+    m[0] += d.back()[2] * x;
+    m[1] += d.back()[2] * y;
+  }
+  for (const auto& e : d) {
+    const double v[2] = {e[0] - m[0] / W, e[1] - m[1] / W};
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) C[a][b] += e[2] * v[a] * v[b];
+  }
+  const double tr = C[0][0] + C[1][1], det = C[0][0] * C[1][1] - C[0][1] * C[1][0];
+  const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+  const double lo = 0.5 * tr - disc, hi = 0.5 * tr + disc;
+  return lo > 0.0 ? hi / lo : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+// A free-surface target (InteriorHullParams::affine_target_flags) whose hull
+// keeps a first layer that is nearly flat (depths 0.5 and 0.47): its affine
+// fit would extrapolate the intercept through kappa ~ 5e3. The fallback adds
+// the second layer until kappa <= affine_target_max_condition; an unflagged
+// target keeps the one layer, which its linear fit can carry.
+TEMPLATE_LIST_TEST_CASE("affine targets: a nearly flat first layer gets the second layer", "[kernel][interior_hull]", Backends) {
+  using Space = TestType;
+  Cloud target, sources;
+  target.add({0.0, 0.0});
+  for (double x : {-1.5, 1.5}) sources.add({x, -0.47});
+  for (double x : {-0.5, 0.5}) sources.add({x, -0.5});
+  for (double x : {-0.5, 0.5}) sources.add({x, -1.5});
+  const std::vector<int> first_layer = {0, 1, 2, 3};
+  const Lists candidates = {{0, 1, 2, 3, 4, 5}};
+  REQUIRE(affine_condition(target, sources, first_layer) > 1e3);
+  hullpoint::InteriorHullParams params;
+  params.shield_boundary = false;
+  params.affine_target_flags = hullpoint::flags::free_surface;
+  REQUIRE(params.affine_target_max_condition <= 10.0);
+  HostInputs in;
+  in.flags = {hullpoint::flags::boundary | hullpoint::flags::free_surface};
+  const Result r = run_hull<Space>(target, &sources, candidates, params, in);
+  INFO("selected " << r.neighbors[0].size() << ", status " << hullpoint::neighbor_status::describe(r.status[0]));
+  CHECK(r.neighbors[0] == std::vector<int>{0, 1, 2, 3, 4, 5});
+  CHECK(affine_condition(target, sources, r.neighbors[0]) <= params.affine_target_max_condition);
+  in.flags = {hullpoint::flags::boundary};
+  const Result bare = run_hull<Space>(target, &sources, candidates, params, in);
+  CHECK(bare.neighbors[0] == first_layer);
+}

@@ -176,14 +176,16 @@ TEST_CASE("snapshot series: files, steps in order and atomic writes", "[io][snap
   CHECK(resumed.size() == 2);
   CHECK(read_text(resumed.series_path()).find("snap_00000003.h5") != std::string::npos);
 
-  // clear() removes the series' numbered files only, not the series file
-  // (rewritten by the next write) nor anything else in the folder.
+  // clear() removes the series' numbered files and its series file (a run
+  // that stops before its first write must not leave an earlier run's),
+  // nothing else in the folder.
   std::ofstream(dir / "snap_notes.txt") << "mine";
   std::ofstream(dir / "other_00000001.h5") << "not the series'";
   hullpoint::io::SnapshotSeries fresh(dir, "snap");
-  CHECK(fresh.clear() == 4);  // steps 0 and 3, .h5 and .xmf each
+  CHECK(fresh.clear() == 5);  // steps 0 and 3, .h5 and .xmf each, and snap.xmf
   CHECK_FALSE(fs::exists(dir / "snap_00000000.h5"));
   CHECK_FALSE(fs::exists(dir / "snap_00000003.xmf"));
+  CHECK_FALSE(fs::exists(fresh.series_path()));
   CHECK(fs::exists(dir / "snap_notes.txt"));
   CHECK(fs::exists(dir / "other_00000001.h5"));
   CHECK(fresh.clear() == 0);

@@ -15,6 +15,7 @@
 #include <backends.hpp>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -84,6 +85,31 @@ void check_initial_lattice() {
   CHECK(mass_v == Approx(s.rho0 * vol_s).epsilon(1e-12));
 }
 
+using Solid = hullpoint::Material<hullpoint::MieGruneisen, hullpoint::J2Plasticity<hullpoint::JohnsonCook>>;
+
+// The paper's rod in rz with its first neighbour lists, and the paper's
+// viscosity with the axis and the wall as symmetry planes.
+template <class Space>
+struct PaperRod {
+  hullpoint::DualHydroState<hullpoint::Axisymmetric2D, typename Space::memory_space> y;
+  hullpoint::DualHydroParams params;
+};
+
+template <class Space>
+PaperRod<Space> paper_rod(const Space& space) {
+  const auto s = paper_setup();
+  auto init = hullpoint::taylor::initial_state<hullpoint::Axisymmetric2D>(space, s,
+                                                                          hullpoint::ofhc_copper::equation_of_state());
+  PaperRod<Space> rod;
+  rod.y.stress = init.stress;
+  rod.y.velocity = init.velocity;
+  rod.params.viscosity.a1 = 0.16;
+  rod.params.viscosity.a2 = 2.0;
+  rod.params.symmetry_planes = hullpoint::flags::symmetry(0) | hullpoint::flags::symmetry(1);
+  hullpoint::initialize_dual_neighbors(space, rod.y, rod.params, s.spacing);
+  return rod;
+}
+
 }  // namespace
 
 TEST_CASE("the Taylor rod lattice in rz and as a 3D quarter rod", "[taylor][setup]") {
@@ -108,22 +134,14 @@ TEST_CASE("the Taylor setup refuses a lattice too large to index", "[taylor][set
 
 TEMPLATE_LIST_TEST_CASE("a short Taylor run keeps its invariants", "[taylor][step]", Backends) {
   using Space = TestType;
-  using Mem = typename Space::memory_space;
   using G = hullpoint::Axisymmetric2D;
-  using Solid = hullpoint::Material<hullpoint::MieGruneisen, hullpoint::J2Plasticity<hullpoint::JohnsonCook>>;
   const Space space;
   const auto s = paper_setup();
   const auto eos = hullpoint::ofhc_copper::equation_of_state();
-  auto init = hullpoint::taylor::initial_state<G>(space, s, eos);
-  hullpoint::DualHydroState<G, Mem> y;
-  y.stress = init.stress;
-  y.velocity = init.velocity;
-  hullpoint::DualHydroParams params;
-  params.viscosity.a1 = 0.16;
-  params.viscosity.a2 = 2.0;
-  params.symmetry_planes = hullpoint::flags::symmetry(0) | hullpoint::flags::symmetry(1);
-  hullpoint::initialize_dual_neighbors(space, y, params, s.spacing);
-  hullpoint::DualHydroStepper<G, Solid, Space> stepper(space, y, Solid{eos, hullpoint::ofhc_copper::strength()}, params);
+  auto rod = paper_rod(space);
+  auto& y = rod.y;
+  hullpoint::DualHydroStepper<G, Solid, Space> stepper(space, y, Solid{eos, hullpoint::ofhc_copper::strength()},
+                                                       rod.params);
 
   const double mass_s = hullpoint::taylor::sum_of(y.stress.mass);
   const double mass_v = hullpoint::taylor::sum_of(y.velocity.mass);
@@ -155,4 +173,48 @@ TEMPLATE_LIST_TEST_CASE("a short Taylor run keeps its invariants", "[taylor][ste
   CHECK(hullpoint::taylor::max_plastic_strain(hullpoint::taylor::make_outline(y.stress, y.velocity)) > 0.0);
   CHECK(hullpoint::taylor::sum_of(y.stress.mass) == mass_s);
   CHECK(hullpoint::taylor::sum_of(y.velocity.mass) == mass_v);
+}
+
+// Q1 takes the bulk sound speed (METHOD 5.3), the time step the longitudinal
+// one (5.6): the viscosity of one strained state is the same whatever the
+// shear modulus, which only changes the longitudinal c.
+TEMPLATE_LIST_TEST_CASE("a solid's viscosity takes the bulk sound speed", "[taylor][step]", Backends) {
+  using Space = TestType;
+  using Mem = typename Space::memory_space;
+  using G = hullpoint::Axisymmetric2D;
+  const Space space;
+  const auto s = paper_setup();
+  const auto eos = hullpoint::ofhc_copper::equation_of_state();
+  auto rod = paper_rod(space);
+  auto& y = rod.y;
+  const auto& params = rod.params;
+  // A linear velocity field, u = (0.01 r, -0.02 z - 0.019): compression along z.
+  auto vx = hullpoint::test::to_host(y.velocity.x);
+  auto vu = hullpoint::test::host_copy(y.velocity.u);
+  for (int i = 0; i < y.velocity.size(); ++i) {
+    vu(i, 0) = 0.01 * vx(i, 0);
+    vu(i, 1) = -0.02 * vx(i, 1) - s.impact_speed;
+  }
+  Kokkos::deep_copy(y.velocity.u, vu);
+  constexpr double G0 = hullpoint::ofhc_copper::shear_modulus;
+  hullpoint::DualHydroStepper<G, Solid, Space> stiff(space, y, Solid{eos, hullpoint::ofhc_copper::strength(G0)}, params);
+  hullpoint::DualHydroStepper<G, Solid, Space> soft(space, y, Solid{eos, hullpoint::ofhc_copper::strength(1e-3 * G0)},
+                                                    params);
+  hullpoint::DualRates<2, Mem> rates(y.stress.size(), y.velocity.size(), G::stress_components, "rates");
+  stiff.evaluate_rates(y, rates, "stiff");
+  const auto c_stiff = hullpoint::test::host_copy(y.stress.c);
+  soft.evaluate_rates(y, rates, "soft");
+  const auto c_soft = hullpoint::test::host_copy(y.stress.c);
+  const auto q_stiff = hullpoint::test::to_host(stiff.viscosity());
+  const auto q_soft = hullpoint::test::to_host(soft.viscosity());
+  double q_max = 0.0;
+  for (int i = 0; i < y.stress.size(); ++i) {
+    INFO("stress point " << i);
+    CHECK(c_stiff(i) > 1.15 * c_soft(i));  // the longitudinal c, for the time step, does change
+    for (int k = 0; k < G::stress_components; ++k) {
+      CHECK(q_stiff(i, k) == q_soft(i, k));
+      q_max = std::max(q_max, std::abs(q_stiff(i, k)));
+    }
+  }
+  CHECK(q_max > 1e-5);  // a1 rho c g |D| ~ 0.16 * 8.93 * 0.394 * 0.1 * 0.02 = 1e-3 Mbar
 }

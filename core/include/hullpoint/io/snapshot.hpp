@@ -156,13 +156,15 @@ class SnapshotSeries {
   void resume(std::int64_t step);
 
   // Before a fresh run: removes the folder's <prefix>_<step>.h5 and .xmf,
-  // an earlier run's, which the new series would not list. Returns how many
-  // files went.
+  // an earlier run's, which the new series would not list, and its series
+  // file <prefix>.xmf. Returns how many files went.
   std::size_t clear();
 
   std::filesystem::path series_path() const;
   std::filesystem::path snapshot_path(std::int64_t step) const;
   std::size_t size() const { return entries_.size(); }
+  // The step of the series' last snapshot, -1 when it has none.
+  std::int64_t last_step() const { return entries_.empty() ? -1 : entries_.back().step; }
 
  private:
   struct Entry {

@@ -9,7 +9,7 @@
 //      and the time step
 //   2. L_s: MLS gradient through u_s (M8)
 //   3. p, c: equation of state (longitudinal c for solids)
-//   4. Q: tensor viscosity (V2, V5)
+//   4. Q: tensor viscosity (V2, V5), with the bulk c
 //   5. Sigma = sigma - Q with the symmetry and free-surface conditions
 //   6. velocity points: rho_v (M6) and the divergence of Sigma (M5, M13),
 //      plus the hourglass damping from the residuals of the fits of 1.-2.
@@ -91,6 +91,9 @@ class DualHydroStepper {
     v0_ = VelocityPoints<D, Mem>(n_v, l + "::velocity0");
     d_eps_ = ScalarView<Mem>(l + "::d_eps_p", n_s);
     dT_ = ScalarView<Mem>(l + "::dT", n_s);
+    // Q1 takes the bulk sound speed (METHOD 5.3); a solid's time step the
+    // longitudinal one (5.6), which is what the stress points' c holds.
+    if (shear_modulus(material_.strength) > 0.0) c_bulk_ = ScalarView<Mem>(l + "::c_bulk", n_s);
   }
 
   // Advances state by one step, at most to t_end; returns the step taken.
@@ -162,7 +165,8 @@ class DualHydroStepper {
       detail::hourglass_forces<D>(space_, s.x, u_s_, L_, c, s.mass, mirrors_, mls, params_.hourglass, hg_);
     }
     // 4.-5. viscosity and the acting stress
-    tensor_viscosity<Geometry>(space_, s.x, u_s_, rho, c, mx, mu, s2v, params_.viscosity, Q_);
+    const auto c_q = c_bulk_.extent(0) == static_cast<std::size_t>(n_s) ? c_bulk_ : c;
+    tensor_viscosity<Geometry>(space_, s.x, u_s_, rho, c_q, mx, mu, s2v, params_.viscosity, Q_);
     detail::require_finite_rows(space_, Q_, at, "stress point", "viscosity Q");
     detail::require_finite(space_, s.p, at, "stress point", "pressure");
     detail::require_finite(space_, s.c, at, "stress point", "sound speed");
@@ -236,16 +240,19 @@ class DualHydroStepper {
   // The members below are public only because nvcc does not allow extended
   // lambdas in private member functions; they are not part of the API.
 
-  // p, c (longitudinal for solids) of the stress points from their rho, e.
+  // p, c (longitudinal for solids) of the stress points from their rho, e;
+  // for solids also the bulk c, for the viscosity.
   void equation_of_state(const StressPoints<D, Mem>& s) const {
     const auto material = material_;
-    const auto rho = s.rho, e = s.e, p = s.p, c = s.c;
+    const auto rho = s.rho, e = s.e, p = s.p, c = s.c, c_bulk = c_bulk_;
     const double G = shear_modulus(material.strength);
+    const bool bulk = c_bulk.extent(0) == static_cast<std::size_t>(s.size());
     Kokkos::parallel_for(
         "hullpoint::dual_hydro::eos", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()), KOKKOS_LAMBDA(int i) {
           p(i) = material.eos.pressure(rho(i), e(i));
           const double cb = material.eos.sound_speed(rho(i), e(i));
           c(i) = G > 0.0 ? math::sqrt(cb * cb + 4.0 * G / (3.0 * rho(i))) : cb;
+          if (bulk) c_bulk(i) = cb;
         });
   }
 
@@ -375,6 +382,7 @@ class DualHydroStepper {
   StressPoints<D, Mem> y0_;
   VelocityPoints<D, Mem> v0_;
   ScalarView<Mem> d_eps_, dT_;
+  ScalarView<Mem> c_bulk_;  // solids only (empty for a gas, whose c is bulk)
   detail::SymmetryMirrors<Mem> mirrors_;
 };
 

@@ -46,9 +46,13 @@ struct InteriorHullParams {
   // affine_target_max_condition instead: a free-surface stress point whose
   // hull keeps one layer (all at one depth) has a gradient (linear rank) but
   // no intercept, and an intercept extrapolated through a nearly flat set
-  // amplifies the velocity noise by ~sqrt(kappa).
+  // amplifies the velocity noise by ~sqrt(kappa). The bound admits a
+  // surface's regular two-layer stencils (kappa 1.8 in 2D, 4.3 in 3D on the
+  // Taylor rod's lattices); at 1e4, nearly one-layer sets that a deforming
+  // surface drifts into passed, and the refined rz and the 3D rods blew up
+  // within 1 us (at 5 they run 25 and 15 us).
   std::uint32_t affine_target_flags = 0u;
-  double affine_target_max_condition = 1e4;
+  double affine_target_max_condition = 5.0;
   // The rank check counts mirror images only across the planes the target
   // lies on (|x_a| <= tolerance * l_i), for fits that mirror only on-plane
   // points (the dual stepper's detail/symmetry_mirrors.hpp).

@@ -72,6 +72,26 @@ struct UnscaledNeighborhood {
       f(j, xj, InverseSquare ? 1.0 / norm2(xj - xi) : 1.0);
     }
   }
+
+  // Walks again like revisit(), f(j, x_j - x_0, w), taking the first Cached
+  // neighbours' w and x_j - x_0 from what the first walk kept (no loads of
+  // their positions, no divisions).
+  template <bool InverseSquare, int Cached, class F>
+  KOKKOS_FORCEINLINE_FUNCTION void revisit_cached(const double (&w_of)[Cached], const Vec<D> (&d_of)[Cached],
+                                                  const Vec<D>& x0, F&& f) const {
+    int n = 0;
+    for (int k = begin; k < end; ++k) {
+      const int j = indices(k);
+      if (j == self) continue;
+      if (n < Cached) {
+        f(j, d_of[n], w_of[n]);
+      } else {
+        const Vec<D> xj = load_point<D>(sx, j);
+        f(j, xj - x0, InverseSquare ? 1.0 / norm2(xj - xi) : 1.0);
+      }
+      ++n;
+    }
+  }
 };
 
 // Weighted moments of the positions about the first neighbour x_0 (see
@@ -258,18 +278,30 @@ KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const Sourc
 // Phi_j = w_j C^-1 (x_j - xbar) are contracted with the tensors,
 // div_a = sum_j sum_b Phi_jb (sigma_ab,j - sigma_ab,ref) (sum_j Phi_j = 0),
 // which keeps D accumulators instead of a gradient per component. The
-// reference is the first neighbour's tensor. Declines (returns false) where
-// centred_fit_unscaled would need its second walk, and on coincident
-// neighbours.
+// reference is the first neighbour's tensor. The first walk keeps the
+// weights and offsets of a lattice cell's worth of neighbours for the
+// second. Declines (returns false) where centred_fit_unscaled would need
+// its second walk, and on coincident neighbours.
 template <int D, int NC, bool InverseSquare, class Hood, class SourceF>
 KOKKOS_FORCEINLINE_FUNCTION bool divergence_unscaled(const Hood& h, const SourceF& sigma, double max_condition,
                                                      Vec<D>& div, std::uint32_t& status, double& ell) {
+  constexpr int Cached = 1 << D;  // the dual lattice's cell: 4 in 2D, 8 in 3D
+  double w_of[Cached];
+  Vec<D> d_of[Cached];
   double max2 = 0.0;
   CentredMoments<D> m;
-  int used = 0;
+  int used = 0, seen = 0;
   std::uint32_t st = 0;
   const bool ok = h.template walk<InverseSquare>(
-      [&](int j, const Vec<D>&, double w) { m.add(j, load_point<D>(h.sx, j), w); }, max2, used, st);
+      [&](int j, const Vec<D>&, double w) {
+        const Vec<D> d = m.add(j, load_point<D>(h.sx, j), w);
+        if (seen < Cached) {
+          w_of[seen] = w;
+          d_of[seen] = d;
+        }
+        ++seen;
+      },
+      max2, used, st);
   if (st) {
     status = st;
     return true;
@@ -286,10 +318,10 @@ KOKKOS_FORCEINLINE_FUNCTION bool divergence_unscaled(const Hood& h, const Source
   double ref[NC];
   for (int k = 0; k < NC; ++k) ref[k] = sigma(m.first, k);
   div = Vec<D>::zero();
-  const Vec<D> x0 = m.x0, dbar = m.dbar;
-  h.template revisit<InverseSquare>([&](int j, const Vec<D>& xj, double wj) {
+  const Vec<D> dbar = m.dbar;
+  h.template revisit_cached<InverseSquare>(w_of, d_of, m.x0, [&](int j, const Vec<D>& d, double wj) {
     const double w = wj * s;
-    const Vec<D> phi = mat_vec(Cinv, (xj - x0) - dbar);
+    const Vec<D> phi = mat_vec(Cinv, d - dbar);
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) {
         const int k = sym_index<D>(a, b);
