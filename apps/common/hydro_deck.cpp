@@ -7,7 +7,7 @@ const std::vector<std::string>& hydro_deck_keys() {
       "viscosity.a1",      "viscosity.a2",      "viscosity.q1_form",
       "viscosity.q2_form", "viscosity.hoop_q1", "viscosity.hoop_q2",
       "stabilization.hourglass_linear",         "stabilization.hourglass_quadratic",
-      "neighbors.blend",   "neighbors.initial_radius",
+      "neighbors.blend",   "neighbors.initial_radius", "neighbors.free_surface_affine",
       "time.cfl",          "time.growth_cap"};
   return keys;
 }
@@ -39,6 +39,7 @@ HydroDeck read_hydro_deck(const io::Deck& deck, const HydroDeck& defaults) {
   // Below one spacing the first ring of the other set (at 0.71 spacings in
   // 2D, 0.87 in 3D) is not all in.
   h.initial_radius = io::require_at_least(deck, "neighbors.initial_radius", 1.0, defaults.initial_radius);
+  h.free_surface_affine = deck.boolean("neighbors.free_surface_affine", defaults.free_surface_affine);
   h.cfl = io::require_in_range(deck, "time.cfl", 0.0, 1.0);
   if (!(h.cfl > 0.0)) deck.fail("time.cfl", "must be in (0, 1]");
   h.growth_cap = io::require_at_least(deck, "time.growth_cap", 1.0);
@@ -59,6 +60,7 @@ DualHydroParams hydro_params(const HydroDeck& h, std::uint32_t symmetry_planes) 
   p.hourglass.quadratic = h.hourglass_quadratic;
   p.hull.blend = h.blend;
   p.initial_radius_factor = h.initial_radius;
+  p.free_surface_affine = h.free_surface_affine;
   p.cfl = h.cfl;
   p.growth_cap = h.growth_cap;
   p.dt_floor = h.dt_floor;

@@ -12,6 +12,9 @@
 //                initial_radius >= 1 (in spacings): the first step's
 //                  candidates, the other set's points within this many
 //                  spacings (DualHydroParams::initial_radius_factor)   optional (3)
+//                free_surface_affine = true | false: free-surface stress
+//                  points get neighbours for an affine fit
+//                  (DualHydroParams::free_surface_affine)   optional (the app's)
 //   [time]       cfl in (0, 1], growth_cap >= 1                  required
 //
 // An app reads its own time-step floor key (DualHydroParams::dt_floor) into
@@ -43,6 +46,7 @@ struct HydroDeck {
   double hourglass_quadratic = 0.0;
   double blend = 0.75;
   double initial_radius = DualHydroParams{}.initial_radius_factor;  // spacings
+  bool free_surface_affine = false;
   double cfl = 0.8;
   double growth_cap = 1.1;
   double dt_floor = DualHydroParams{}.dt_floor;  // us; the app's own key

@@ -10,7 +10,7 @@
 //                        at most 33554432 stress points (lattice_points.hpp)
 //   [gas]       gamma > 1, rho0 > 0 (g/cm^3), inflow_speed > 0 (cm/us)   required
 //   [viscosity], [stabilization], [neighbors], [time] cfl and growth_cap:
-//               apps/common/hydro_deck.hpp (hourglass defaults 0: off)
+//               apps/common/hydro_deck.hpp (free_surface_affine defaults to false)
 //   [time]      t_end > 0 (us)                                   required
 //               dt_initial > 0 (us)                              optional (automatic)
 //               max_steps > 0                                    optional (10000000)

@@ -82,8 +82,7 @@ int run(const taylor_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   using Space = Kokkos::DefaultExecutionSpace;
   using Mem = Space::memory_space;
   const Space space;
-  auto params = hullpoint::app::hydro_params(cfg.hydro, hullpoint::app::every_symmetry_plane<Geometry>());
-  params.free_surface_affine = true;  // the rod's surface must strain along its normal
+  const auto params = hullpoint::app::hydro_params(cfg.hydro, hullpoint::app::every_symmetry_plane<Geometry>());
   const auto setup = setup_values(cfg);
 
   hullpoint::DualHydroState<Geometry, Mem> y;

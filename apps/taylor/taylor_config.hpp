@@ -58,6 +58,14 @@ constexpr double per_s = 1e-6;         // 1/s in 1/us
 constexpr double J_kg_K = 1e-8;        // J/(kg K) in (cm/us)^2/K
 }  // namespace units
 
+// The paper's viscosity for the rod, and affine fits at its free surface,
+// which must strain along its normal ([neighbors] free_surface_affine).
+inline hullpoint::app::HydroDeck hydro_defaults() {
+  hullpoint::app::HydroDeck h{0.16, 2.0};
+  h.free_surface_affine = true;
+  return h;
+}
+
 struct Config {
   std::string deck;  // the deck's file name, for messages
   std::string title;
@@ -70,7 +78,7 @@ struct Config {
   double c_p = 3.83e-6;
   double chi = 0.9;
   std::string return_mapping = "implicit";
-  hullpoint::app::HydroDeck hydro{0.16, 2.0};  // [viscosity], [stabilization], [neighbors], time.cfl, time.growth_cap
+  hullpoint::app::HydroDeck hydro = hydro_defaults();  // [viscosity], [stabilization], [neighbors], time.cfl, time.growth_cap
   double t_max = 150.0;  // us
   double rest_fraction = 0.005;
   double dt_initial = 0.0;  // 0: automatic

@@ -141,6 +141,11 @@ TEST_CASE("the hullpoint-noh schema accepts a full deck and names each bad key",
   CHECK(good.hydro.a2 == 4.0);
   CHECK(good.hydro.q2_form == "normalized");
   CHECK(good.hydro.blend == 0.75);
+  CHECK_FALSE(good.hydro.free_surface_affine);  // the gas's default
+  CHECK_FALSE(hullpoint::app::hydro_params(good.hydro, 0u).free_surface_affine);
+  const auto affine = noh_app::read_config(
+      Deck::from_string(std::string(noh_text) + "\n[neighbors]\nfree_surface_affine = true\n", "noh-rz.toml"));
+  CHECK(hullpoint::app::hydro_params(affine.hydro, 0u).free_surface_affine);
   CHECK(good.dt_initial == 0.0);
   CHECK(good.exact().k == 3);
   CHECK(good.exact().post_shock_density() == Approx(64.0).epsilon(1e-14));

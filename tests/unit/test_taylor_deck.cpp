@@ -63,6 +63,7 @@ TEST_CASE("the shipped Taylor decks are accepted, in code units", "[taylor][deck
   CHECK(c.setup.T_room == 294.0);
   CHECK(c.hydro.a1 == 0.16);
   CHECK(c.hydro.a2 == 2.0);
+  CHECK(hullpoint::app::hydro_params(c.hydro, 0u).free_surface_affine);  // the solid's default
   CHECK(c.rest_fraction == 0.005);
   REQUIRE(c.measured_length);
   CHECK(*c.measured_length == 1.62);

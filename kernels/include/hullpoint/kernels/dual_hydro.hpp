@@ -72,8 +72,9 @@ struct DualHydroParams {
   // surface unable to strain along its normal. Also counts mirror images in
   // the rank check only for points on a plane, as the fits do
   // (InteriorHullParams::rank_images_on_plane_only). Needed by a solid's
-  // free surface (the Taylor rod); off for the Noh gas, which it
-  // destabilises (the cold outer layer, points near the planes).
+  // free surface (the Taylor rod). The 2-D Noh runs are off: it destabilises
+  // their cold outer layer and the points near the planes; the 3-D octant
+  // runs longer with it (15 us instead of 1).
   bool free_surface_affine = false;
 };
 
