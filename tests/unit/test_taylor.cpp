@@ -91,16 +91,17 @@ using Solid = hullpoint::Material<hullpoint::MieGruneisen, hullpoint::J2Plastici
 // viscosity with the axis and the wall as symmetry planes.
 template <class Space>
 struct PaperRod {
+  hullpoint::taylor::Setup setup = paper_setup();
+  hullpoint::MieGruneisen eos = hullpoint::ofhc_copper::equation_of_state();
   hullpoint::DualHydroState<hullpoint::Axisymmetric2D, typename Space::memory_space> y;
   hullpoint::DualHydroParams params;
 };
 
 template <class Space>
 PaperRod<Space> paper_rod(const Space& space) {
-  const auto s = paper_setup();
-  auto init = hullpoint::taylor::initial_state<hullpoint::Axisymmetric2D>(space, s,
-                                                                          hullpoint::ofhc_copper::equation_of_state());
   PaperRod<Space> rod;
+  const auto& s = rod.setup;
+  auto init = hullpoint::taylor::initial_state<hullpoint::Axisymmetric2D>(space, s, rod.eos);
   rod.y.stress = init.stress;
   rod.y.velocity = init.velocity;
   rod.params.viscosity.a1 = 0.16;
@@ -134,14 +135,12 @@ TEST_CASE("the Taylor setup refuses a lattice too large to index", "[taylor][set
 
 TEMPLATE_LIST_TEST_CASE("a short Taylor run keeps its invariants", "[taylor][step]", Backends) {
   using Space = TestType;
-  using G = hullpoint::Axisymmetric2D;
   const Space space;
-  const auto s = paper_setup();
-  const auto eos = hullpoint::ofhc_copper::equation_of_state();
   auto rod = paper_rod(space);
   auto& y = rod.y;
-  hullpoint::DualHydroStepper<G, Solid, Space> stepper(space, y, Solid{eos, hullpoint::ofhc_copper::strength()},
-                                                       rod.params);
+  const auto& s = rod.setup;
+  hullpoint::DualHydroStepper<hullpoint::Axisymmetric2D, Solid, Space> stepper(
+      space, y, Solid{rod.eos, hullpoint::ofhc_copper::strength()}, rod.params);
 
   const double mass_s = hullpoint::taylor::sum_of(y.stress.mass);
   const double mass_v = hullpoint::taylor::sum_of(y.velocity.mass);
@@ -180,27 +179,25 @@ TEMPLATE_LIST_TEST_CASE("a short Taylor run keeps its invariants", "[taylor][ste
 // shear modulus, which only changes the longitudinal c.
 TEMPLATE_LIST_TEST_CASE("a solid's viscosity takes the bulk sound speed", "[taylor][step]", Backends) {
   using Space = TestType;
-  using Mem = typename Space::memory_space;
   using G = hullpoint::Axisymmetric2D;
   const Space space;
-  const auto s = paper_setup();
-  const auto eos = hullpoint::ofhc_copper::equation_of_state();
   auto rod = paper_rod(space);
   auto& y = rod.y;
   const auto& params = rod.params;
+  const auto& eos = rod.eos;
   // A linear velocity field, u = (0.01 r, -0.02 z - 0.019): compression along z.
   auto vx = hullpoint::test::to_host(y.velocity.x);
   auto vu = hullpoint::test::host_copy(y.velocity.u);
   for (int i = 0; i < y.velocity.size(); ++i) {
     vu(i, 0) = 0.01 * vx(i, 0);
-    vu(i, 1) = -0.02 * vx(i, 1) - s.impact_speed;
+    vu(i, 1) = -0.02 * vx(i, 1) - rod.setup.impact_speed;
   }
   Kokkos::deep_copy(y.velocity.u, vu);
   constexpr double G0 = hullpoint::ofhc_copper::shear_modulus;
   hullpoint::DualHydroStepper<G, Solid, Space> stiff(space, y, Solid{eos, hullpoint::ofhc_copper::strength(G0)}, params);
   hullpoint::DualHydroStepper<G, Solid, Space> soft(space, y, Solid{eos, hullpoint::ofhc_copper::strength(1e-3 * G0)},
                                                     params);
-  hullpoint::DualRates<2, Mem> rates(y.stress.size(), y.velocity.size(), G::stress_components, "rates");
+  hullpoint::DualRates<2, typename Space::memory_space> rates(y.stress.size(), y.velocity.size(), G::stress_components, "rates");
   stiff.evaluate_rates(y, rates, "stiff");
   const auto c_stiff = hullpoint::test::host_copy(y.stress.c);
   soft.evaluate_rates(y, rates, "soft");

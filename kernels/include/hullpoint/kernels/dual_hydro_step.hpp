@@ -93,7 +93,7 @@ class DualHydroStepper {
     dT_ = ScalarView<Mem>(l + "::dT", n_s);
     // Q1 takes the bulk sound speed (METHOD 5.3); a solid's time step the
     // longitudinal one (5.6), which is what the stress points' c holds.
-    if (shear_modulus(material_.strength) > 0.0) c_bulk_ = ScalarView<Mem>(l + "::c_bulk", n_s);
+    if (solid_) c_bulk_ = ScalarView<Mem>(l + "::c_bulk", n_s);
   }
 
   // Advances state by one step, at most to t_end; returns the step taken.
@@ -165,7 +165,7 @@ class DualHydroStepper {
       detail::hourglass_forces<D>(space_, s.x, u_s_, L_, c, s.mass, mirrors_, mls, params_.hourglass, hg_);
     }
     // 4.-5. viscosity and the acting stress
-    const auto c_q = c_bulk_.extent(0) == static_cast<std::size_t>(n_s) ? c_bulk_ : c;
+    const auto c_q = solid_ ? c_bulk_ : c;
     tensor_viscosity<Geometry>(space_, s.x, u_s_, rho, c_q, mx, mu, s2v, params_.viscosity, Q_);
     detail::require_finite_rows(space_, Q_, at, "stress point", "viscosity Q");
     detail::require_finite(space_, s.p, at, "stress point", "pressure");
@@ -246,7 +246,7 @@ class DualHydroStepper {
     const auto material = material_;
     const auto rho = s.rho, e = s.e, p = s.p, c = s.c, c_bulk = c_bulk_;
     const double G = shear_modulus(material.strength);
-    const bool bulk = c_bulk.extent(0) == static_cast<std::size_t>(s.size());
+    const bool bulk = solid_;
     Kokkos::parallel_for(
         "hullpoint::dual_hydro::eos", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()), KOKKOS_LAMBDA(int i) {
           p(i) = material.eos.pressure(rho(i), e(i));
@@ -382,6 +382,7 @@ class DualHydroStepper {
   StressPoints<D, Mem> y0_;
   VelocityPoints<D, Mem> v0_;
   ScalarView<Mem> d_eps_, dT_;
+  bool solid_ = shear_modulus(material_.strength) > 0.0;  // c is then longitudinal
   ScalarView<Mem> c_bulk_;  // solids only (empty for a gas, whose c is bulk)
   detail::SymmetryMirrors<Mem> mirrors_;
 };
