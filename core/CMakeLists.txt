@@ -16,6 +16,7 @@ add_library(hullpoint_io
   src/restart.cpp
   src/json_summary.cpp
   src/deck.cpp
+  src/toml_text.cpp
   src/progress.cpp)
 add_library(hullpoint::io ALIAS hullpoint_io)
 set_target_properties(hullpoint_io PROPERTIES EXPORT_NAME io OUTPUT_NAME hullpoint_io)
@@ -29,7 +30,7 @@ target_include_directories(hullpoint_io PRIVATE $<TARGET_PROPERTY:tomlplusplus::
 target_link_libraries(hullpoint_io PUBLIC nlohmann_json::nlohmann_json)
 hullpoint_host_only_sources(src/deck.cpp)  # toml++ does not pass nvcc's front end
 # No Kokkos in these: nvcc would spend half a minute each on nothing.
-hullpoint_host_only_sources(src/atomic_file.cpp src/point_csv.cpp src/progress.cpp)
+hullpoint_host_only_sources(src/atomic_file.cpp src/point_csv.cpp src/progress.cpp src/toml_text.cpp)
 set_property(SOURCE src/json_summary.cpp APPEND PROPERTY COMPILE_DEFINITIONS HULLPOINT_VERSION_STRING="${PROJECT_VERSION}")
 if(HULLPOINT_ENABLE_HDF5)
   # HDF5 stays behind hullpoint::io's compiled interface: its headers are

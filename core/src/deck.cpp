@@ -1,4 +1,7 @@
+#include "toml_text.hpp"
+
 #include <hullpoint/core/error.hpp>
+#include <hullpoint/core/format_number.hpp>
 #include <hullpoint/io/deck.hpp>
 
 // toml++ is compiled header-only into this file alone (core/CMakeLists.txt).
@@ -73,20 +76,8 @@ const char* type_name(const toml::node& n) {
   }
 }
 
-// Shortest text that reads back as v.
-std::string shortest(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[40];
-  for (int p = 1; p <= 17; ++p) {
-    std::snprintf(buf, sizeof buf, "%.*g", p, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
 std::string value_text(const toml::node& n) {
-  if (auto v = n.as_floating_point()) return shortest(v->get());
+  if (auto v = n.as_floating_point()) return format_number(v->get());
   if (auto v = n.as_integer()) return std::to_string(v->get());
   if (auto v = n.as_boolean()) return v->get() ? "true" : "false";
   if (auto v = n.as_string()) return "\"" + v->get() + "\"";
@@ -114,6 +105,23 @@ void collect(const toml::table& table, const std::string& prefix, std::vector<st
 
 }  // namespace
 
+namespace {
+
+// Parses text under the deck's name; a syntax error names line and column.
+toml::table parse_text(const std::string& text, const std::string& name) {
+  const auto bad = detail::first_unreadable_text(text);
+  if (bad.line > 0)
+    throw Error("deck " + name + ": TOML syntax error at line " + std::to_string(bad.line) + ", column " +
+                std::to_string(bad.column) + ": " + bad.what);
+  try {
+    return toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    throw Error(syntax_error(name, e));
+  }
+}
+
+}  // namespace
+
 Deck Deck::from_file(const std::filesystem::path& path) {
   auto impl = std::make_unique<Impl>();
   impl->name = path.string();
@@ -121,22 +129,14 @@ Deck Deck::from_file(const std::filesystem::path& path) {
   if (!in) throw Error("deck " + impl->name + ": cannot open for reading");
   std::ostringstream text;
   text << in.rdbuf();
-  try {
-    impl->root = toml::parse(text.str(), impl->name);
-  } catch (const toml::parse_error& e) {
-    throw Error(syntax_error(impl->name, e));
-  }
+  impl->root = parse_text(text.str(), impl->name);
   return Deck(std::move(impl));
 }
 
 Deck Deck::from_string(const std::string& text, const std::string& name) {
   auto impl = std::make_unique<Impl>();
   impl->name = name;
-  try {
-    impl->root = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    throw Error(syntax_error(name, e));
-  }
+  impl->root = parse_text(text, name);
   return Deck(std::move(impl));
 }
 
@@ -279,7 +279,7 @@ double checked_number(const Deck& deck, const std::string& key, const std::optio
   return v;
 }
 
-std::string text(double v) { return shortest(v); }
+std::string text(double v) { return format_number(v); }
 
 }  // namespace
 

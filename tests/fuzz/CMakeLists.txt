@@ -59,7 +59,8 @@ hullpoint_add_fuzz(fuzz_mls_3d ${HULLPOINT_FUZZ_RUNS_MLS} LIBS Eigen3::Eigen)
 # so a libFuzzer build instruments them for coverage too.
 set(_apps ${PROJECT_SOURCE_DIR}/apps)
 hullpoint_add_fuzz(fuzz_deck ${HULLPOINT_FUZZ_RUNS_PARSERS}
-                   SOURCES ${PROJECT_SOURCE_DIR}/core/src/deck.cpp ${_apps}/noh/noh_config.cpp
+                   SOURCES ${PROJECT_SOURCE_DIR}/core/src/deck.cpp ${PROJECT_SOURCE_DIR}/core/src/toml_text.cpp
+                           ${_apps}/noh/noh_config.cpp
                            ${_apps}/taylor/taylor_config.cpp ${_apps}/common/hydro_deck.cpp
                    ARGS --corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/deck)
 target_include_directories(fuzz_deck PRIVATE ${_apps}/noh ${_apps}/taylor ${_apps}/common

@@ -8,10 +8,12 @@
 // Otherwise the rest of the input picks one of the real decks and edits it
 // key by key: values replaced by extreme numbers, NaN, Inf, wrong types,
 // arrays, tables and dates; keys deleted, duplicated, misspelt or unknown;
-// sections renamed.
+// sections renamed; non-ASCII characters inserted.
 //
-// Inputs that reach a known undefined behaviour of toml++ 3.3.0 are skipped
-// and counted (hits_toml_unreachable).
+// Inputs holding a character that reaches a known undefined behaviour of
+// toml++ 3.3.0 when met outside a string or comment are counted
+// (hits_toml_unreachable); the reader must refuse those before toml++ sees
+// them, which the sanitizer build checks.
 //
 // Every input must end in success or a hullpoint::Error whose message is
 // non-empty (and names the deck, for the reader's errors); any other
@@ -121,7 +123,7 @@ std::string edited_deck(ByteReader& in) {
       if (is_key_line(lines[k])) keys.push_back(static_cast<int>(k));
     const int at = keys.empty() ? 0 : keys[static_cast<std::size_t>(in.pick(static_cast<int>(keys.size())))];
     std::string& line = lines[static_cast<std::size_t>(at)];
-    switch (in.pick(8)) {
+    switch (in.pick(9)) {
       case 0:
       case 1: {  // a new value (comments after it go too)
         const auto eq = line.find('=');
@@ -149,6 +151,11 @@ std::string edited_deck(ByteReader& in) {
         if (eq != std::string::npos && eq > 0) line.insert(static_cast<std::size_t>(in.pick(static_cast<int>(eq))), "q");
         break;
       }
+      case 7: {  // a non-ASCII character anywhere in the line: in a comment or string it is fine
+        static const char* const chars[] = {"\u00e9", "\u00b3", "\u00d7", "\u00a0", "\u00b0", "\u00b5", "\u3001", "\u2014"};
+        line.insert(static_cast<std::size_t>(in.pick(static_cast<int>(line.size()) + 1)), chars[in.pick(8)]);
+        break;
+      }
       default: {  // a key at the top level, or a key moved to another section
         const std::string moved = line;
         lines.erase(lines.begin() + at);
@@ -165,8 +172,8 @@ std::string edited_deck(ByteReader& in) {
 // with a switch whose default is __builtin_unreachable(): undefined
 // behaviour for U+00A1..U+0499 and U+2D8E..U+3187 (but U+3000), e.g. the deck
 // line "a = 1 \u00e9" (upstream marzer/tomlplusplus issues 190 and 295; pull
-// request 305 fixes it). Inputs holding such a character are counted and skipped, so
-// the sanitizer build can run on; UBSan reports the rest.
+// request 305 fixes it). Deck::from_string refuses such a character outside
+// strings and comments; this finds inputs that hold one anywhere, to count them.
 bool hits_toml_unreachable(const std::string& text) {
   for (std::size_t k = 0; k < text.size(); ++k) {
     const auto b = static_cast<unsigned char>(text[k]);
@@ -313,10 +320,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     text.assign(reinterpret_cast<const char*>(data), size);
   }
-  if (hits_toml_unreachable(text)) {
-    count("skipped-toml++-unreachable");
-    return 0;
-  }
+  if (hits_toml_unreachable(text)) count("toml++-unreachable-characters");
   through<noh_app::Config>(
       text, "noh", [](const hullpoint::io::Deck& d) { return noh_app::read_config(d); }, check_noh,
       [](const noh_app::Config& c) { (void)hullpoint::noh::lattice_cells(c.setup); });

@@ -9,7 +9,9 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <string>
 #include <unistd.h>
+#include <vector>
 
 using hullpoint::io::Deck;
 using Catch::Contains;
@@ -131,6 +133,63 @@ TEST_CASE("each deck error names the deck and the key", "[io][deck]") {
                       Contains("deck broken.toml: TOML syntax error at line 2"));
     CHECK_THROWS_WITH(Deck::from_file("/nonexistent/deck.toml"), Contains("deck /nonexistent/deck.toml: cannot open"));
   }
+}
+
+// Text that toml++ 3.3.0 does not report but misreads (core/src/toml_text.hpp):
+// undefined behaviour on some non-ASCII characters, an assertion on a table
+// header without a key. The reader refuses it first, naming line and
+// column; the sanitizer build runs this and fails on any such behaviour.
+TEST_CASE("text toml++ would misread is a syntax error naming line and column", "[io][deck]") {
+  const std::string outside = " stands outside a string or comment";
+  const std::string backslash = " follows a line-ending backslash";
+  const std::string header = "a table header must begin with a key (a letter, digit, _, - or a quote), not ";
+  struct Bad {
+    const char* text;
+    int line, column;
+    std::string what;
+  };
+  const Bad bad[] = {
+      {"a = 1 \u00e9\n", 1, 7, "the character U+00E9" + outside},                // after a value
+      {"[s]\nx = 2.5 \u00b3\n", 2, 9, "the character U+00B3" + outside},         // a unit after a number
+      {"\u00e9 = 1\n", 1, 1, "the character U+00E9" + outside},                  // a key
+      {"a = \"\u00e9\" \u00d7\n", 1, 9, "the character U+00D7" + outside},       // after a string holding one
+      {"a = '''x'''''\u3001\n", 1, 14, "the character U+3001" + outside},        // after a literal ending in quotes
+      {"a = \"\"\"x\"\"\"\"\"\n\u00a0b = 1\n", 2, 1, "the character U+00A0" + outside},  // a no-break space
+      {"a = \xff\n", 1, 5, "the character U+FFFD" + outside},                    // not UTF-8
+      {"a = \"\"\"\n\u00e9\\\n  \u00e9\"\"\"\n", 3, 3, "the character U+00E9" + backslash},
+      {"a = \"\"\"x\\ \u00e9\"\"\"\n", 1, 11, "the character U+00E9" + backslash},
+      {"[.a]\n", 1, 2, header + "U+002E ('.')"},
+      {"x = 1\n  [[ $a]]\n", 2, 6, header + "U+0024 ('$')"},
+      {"[\x7f" "b]\n", 1, 2, header + "U+007F"},
+      {"x = 1\n[\n", 2, 2, header + "the end of the line"},
+      {"[[ ", 1, 4, header + "the end of the deck"},
+  };
+  for (const auto& b : bad) {
+    INFO(b.text);
+    const std::string want = "deck t.toml: TOML syntax error at line " + std::to_string(b.line) + ", column " +
+                             std::to_string(b.column) + ": " + b.what;
+    CHECK_THROWS_WITH(Deck::from_string(b.text, "t.toml"), Contains(want));
+  }
+  // Where TOML allows them they are read as written, and brackets inside
+  // values are no table headers.
+  const auto ok = Deck::from_string(
+      "# Gr\u00fcneisen \u00b3\n"
+      "a = \"\u00e9\\\"\u00e9\"  # \u00d7\n"
+      "b = '\u00e9'\n"
+      "c = \"\"\"\n\u00e9\\\n  x\u00e9\"\"\"\n"
+      "d = '''\u00e9\n\u00e9'''\n"
+      "\"\u00e9\" = 1\n"
+      "e = [\n  [+1],\n  [ \"[.x]\" ],\n]\n"
+      "[ \"s\" ]\n"
+      "f = { g = [ 1 ] }\n",
+      "ok.toml");
+  CHECK(ok.string("a") == "\u00e9\"\u00e9");
+  CHECK(ok.string("b") == "\u00e9");
+  CHECK(ok.string("c") == "\u00e9x\u00e9");
+  CHECK(ok.string("d") == "\u00e9\n\u00e9");
+  CHECK(ok.has("\u00e9"));
+  CHECK(ok.has("e"));
+  CHECK(ok.numbers("s.f.g") == std::vector<double>{1.0});
 }
 
 TEST_CASE("the hullpoint-noh schema accepts a full deck and names each bad key", "[io][deck][noh]") {

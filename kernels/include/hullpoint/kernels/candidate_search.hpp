@@ -9,7 +9,7 @@
 #include <hullpoint/core/neighbor_list.hpp>
 #include <hullpoint/core/views.hpp>
 #include <hullpoint/kernels/detail/cell_list.hpp>
-#include <hullpoint/kernels/detail/format_number.hpp>
+#include <hullpoint/core/format_number.hpp>
 #include <hullpoint/kernels/detail/radius_query.hpp>
 
 #include <cmath>
@@ -52,7 +52,7 @@ NeighborList<typename ExecSpace::memory_space> radius_candidates(const ExecSpace
   ScopedRegion region("hullpoint::radius_candidates");
 
   if (!(radius > 0.0) || !std::isfinite(radius))
-    throw Error("radius_candidates: radius must be positive and finite, got " + detail::format_number(radius));
+    throw Error("radius_candidates: radius must be positive and finite, got " + format_number(radius));
   const int dim = static_cast<int>(targets_x.extent(1));
   if (dim != 2 && dim != 3)
     throw Error("radius_candidates: targets_x has " + std::to_string(dim) + " coordinates per particle; expected 2 or 3");

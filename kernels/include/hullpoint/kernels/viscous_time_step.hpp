@@ -23,6 +23,7 @@
 // 1-D response) pass a smaller cfl.
 
 #include <hullpoint/core/error.hpp>
+#include <hullpoint/core/format_number.hpp>
 #include <hullpoint/core/geometry.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/neighbor_list.hpp>
@@ -52,7 +53,7 @@ double viscous_time_step(const ExecSpace& space, const SX& stress_x, const SU& s
   static_assert(C::rank == 1, "hullpoint: sound_speed is a rank-1 View");
   const std::string what = "viscous_time_step";
   detail::check_viscosity_params(params, what);
-  if (!(std::isfinite(cfl) && cfl > 0.0)) throw Error(what + ": cfl = " + std::to_string(cfl) + " must be finite and > 0");
+  if (!(std::isfinite(cfl) && cfl > 0.0)) throw Error(what + ": cfl = " + format_number(cfl) + " must be finite and > 0");
   detail::check_point_sets<Geometry::dim>(stress_x, stress_u, vel_x, vel_u, stress_to_vel, what);
   const int ns = static_cast<int>(stress_x.extent(0));
   detail::require_extents(sound_speed, static_cast<std::size_t>(ns), 1, what, "sound_speed");

@@ -5,8 +5,8 @@
 // then visits the 3 x 3 (x 3) block of cells around the target.
 
 #include <hullpoint/core/error.hpp>
+#include <hullpoint/core/format_number.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>
-#include <hullpoint/kernels/detail/format_number.hpp>
 
 #include <Kokkos_Core.hpp>
 

@@ -4,6 +4,7 @@
 // that name the argument.
 
 #include <hullpoint/core/error.hpp>
+#include <hullpoint/core/format_number.hpp>
 #include <hullpoint/core/geometry.hpp>
 #include <hullpoint/core/views.hpp>
 #include <hullpoint/kernels/materials/j2_plasticity.hpp>
@@ -33,20 +34,20 @@ constexpr bool writable_view() {
 }
 
 inline void check_time_step(double dt, const std::string& what) {
-  if (!(std::isfinite(dt) && dt > 0.0)) throw Error(what + ": dt = " + std::to_string(dt) + " must be finite and > 0");
+  if (!(std::isfinite(dt) && dt > 0.0)) throw Error(what + ": dt = " + format_number(dt) + " must be finite and > 0");
 }
 
 template <class Flow>
 void check_strength(const J2Plasticity<Flow>& m, const std::string& what) {
   auto positive = [&](const char* name, double v) {
     if (!(std::isfinite(v) && v > 0.0))
-      throw Error(what + ": J2Plasticity::" + name + " = " + std::to_string(v) + " must be finite and > 0");
+      throw Error(what + ": J2Plasticity::" + name + " = " + format_number(v) + " must be finite and > 0");
   };
   positive("G", m.G);
   positive("c_p", m.c_p);
   positive("tolerance", m.tolerance);
   if (!(std::isfinite(m.chi) && m.chi >= 0.0))
-    throw Error(what + ": J2Plasticity::chi = " + std::to_string(m.chi) + " must be finite and >= 0");
+    throw Error(what + ": J2Plasticity::chi = " + format_number(m.chi) + " must be finite and >= 0");
   if (m.max_iterations < 1)
     throw Error(what + ": J2Plasticity::max_iterations = " + std::to_string(m.max_iterations) + " must be >= 1");
 }

@@ -4,6 +4,7 @@
 // message that names the argument.
 
 #include <hullpoint/core/error.hpp>
+#include <hullpoint/core/format_number.hpp>
 #include <hullpoint/core/geometry.hpp>
 #include <hullpoint/core/neighbor_list.hpp>
 #include <hullpoint/core/views.hpp>
@@ -43,7 +44,7 @@ void check_point_sets(const SX& stress_x, const SU& stress_u, const VX& vel_x, c
 
 inline void check_viscosity_params(const ViscosityParams& p, const std::string& what) {
   auto bad = [&](const char* name, double v) {
-    return Error(what + ": ViscosityParams::" + name + " = " + std::to_string(v) + " must be finite and >= 0");
+    return Error(what + ": ViscosityParams::" + name + " = " + format_number(v) + " must be finite and >= 0");
   };
   if (!(std::isfinite(p.a1) && p.a1 >= 0.0)) throw bad("a1", p.a1);
   if (!(std::isfinite(p.a2) && p.a2 >= 0.0)) throw bad("a2", p.a2);

@@ -21,6 +21,7 @@
 // masses are rho0 * volume.
 
 #include <hullpoint/core/error.hpp>
+#include <hullpoint/core/format_number.hpp>
 #include <hullpoint/core/geometry.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/particle_flags.hpp>
@@ -53,15 +54,15 @@ struct State {
 // Cells per axis, extent / spacing; throws unless it is a whole number >= 2.
 inline int lattice_cells(const Setup& s) {
   if (!(s.spacing > 0) || !(s.extent > 0) || !std::isfinite(s.spacing) || !std::isfinite(s.extent))
-    throw Error("Noh setup: spacing " + std::to_string(s.spacing) + " and extent " + std::to_string(s.extent) +
+    throw Error("Noh setup: spacing " + format_number(s.spacing) + " and extent " + format_number(s.extent) +
                 " must be positive");
   const double ratio = s.extent / s.spacing;
   const double cells = std::round(ratio);
   if (std::abs(ratio - cells) > 1e-9 * ratio || cells < 2)
-    throw Error("Noh setup: extent " + std::to_string(s.extent) + " / spacing " + std::to_string(s.spacing) +
+    throw Error("Noh setup: extent " + format_number(s.extent) + " / spacing " + format_number(s.spacing) +
                 " must be a whole number of cells >= 2");
   if (cells > 1e6)
-    throw Error("Noh setup: extent / spacing gives " + std::to_string(cells) + " cells per axis; at most 1e6 are allowed");
+    throw Error("Noh setup: extent / spacing gives " + format_number(cells) + " cells per axis; at most 1e6 are allowed");
   return static_cast<int>(cells);
 }
 

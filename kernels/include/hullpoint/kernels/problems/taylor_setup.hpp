@@ -27,6 +27,7 @@
 // temperature T_room, and every point moves at -impact_speed along z.
 
 #include <hullpoint/core/error.hpp>
+#include <hullpoint/core/format_number.hpp>
 #include <hullpoint/core/geometry.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/particle_flags.hpp>
@@ -61,12 +62,12 @@ struct State {
 // Cells along an extent: round(extent / spacing), at least 2.
 inline int axis_cells(double extent, double spacing, const char* what) {
   if (!(spacing > 0) || !(extent > 0) || !std::isfinite(spacing) || !std::isfinite(extent))
-    throw Error(std::string("Taylor setup: ") + what + " " + std::to_string(extent) + " and spacing " +
-                std::to_string(spacing) + " must be positive");
+    throw Error(std::string("Taylor setup: ") + what + " " + format_number(extent) + " and spacing " +
+                format_number(spacing) + " must be positive");
   const double cells = std::round(extent / spacing);
   if (cells < 2 || cells > 1e5)
-    throw Error(std::string("Taylor setup: ") + what + " " + std::to_string(extent) + " / spacing " +
-                std::to_string(spacing) + " gives " + std::to_string(cells) + " cells; 2 to 1e5 are allowed");
+    throw Error(std::string("Taylor setup: ") + what + " " + format_number(extent) + " / spacing " +
+                format_number(spacing) + " gives " + format_number(cells) + " cells; 2 to 1e5 are allowed");
   return static_cast<int>(cells);
 }
 
