@@ -7,6 +7,7 @@
 #include <fstream>
 #include <regex>
 #include <system_error>
+#include <fcntl.h>
 #include <sys/types.h>
 #include <unistd.h>
 
@@ -17,13 +18,39 @@ std::filesystem::path temporary_path_for(const std::filesystem::path& target) {
   return target.parent_path() / ("." + name + ".partial." + std::to_string(::getpid()));
 }
 
+namespace {
+
+// fsync(2) of a file or folder by name; errno on failure, else 0. A folder
+// that cannot be synced (EINVAL: the file system does not support it) is no
+// failure.
+int sync_path(const std::filesystem::path& path, bool folder) {
+  const int fd = ::open(path.c_str(), (folder ? O_DIRECTORY : 0) | O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return errno;
+  int err = ::fsync(fd) == 0 ? 0 : errno;
+  if (folder && err == EINVAL) err = 0;
+  ::close(fd);
+  return err;
+}
+
+}  // namespace
+
 void commit_file(const std::filesystem::path& temporary, const std::filesystem::path& target) {
+  // The data reach the disk before the name does, and the new name before
+  // the function returns: a power cut leaves the old file or the new one.
   std::error_code ec;
+  if (const int err = sync_path(temporary, false)) {
+    std::filesystem::remove(temporary, ec);
+    throw Error("cannot sync " + temporary.string() + " to disk: " + std::generic_category().message(err));
+  }
   std::filesystem::rename(temporary, target, ec);
   if (ec) {
     std::filesystem::remove(temporary, ec);
     throw Error("cannot move " + temporary.string() + " onto " + target.string() + ": " + ec.message());
   }
+  const auto folder = target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+  if (const int err = sync_path(folder, true))
+    throw Error("cannot sync folder " + folder.string() + " after writing " + target.filename().string() + ": " +
+                std::generic_category().message(err));
 }
 
 void write_file_atomically(const std::filesystem::path& target, const std::function<void(std::ostream&)>& write) {

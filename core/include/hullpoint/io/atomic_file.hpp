@@ -1,7 +1,8 @@
 #pragma once
 // Files that appear complete or not at all: written under a temporary name
 // beside the target and renamed into place, so an interrupted run never
-// leaves a truncated file under the final name.
+// leaves a truncated file under the final name; both the data and the
+// rename are synced to disk (fsync), so neither does a power cut.
 
 #include <cstddef>
 #include <filesystem>
