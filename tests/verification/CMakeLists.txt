@@ -62,3 +62,11 @@ if(HULLPOINT_ENABLE_APPS AND NOT HULLPOINT_HAS_CUDA)
   add_test(NAME determinism_neighbors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.py neighbors
                                       $<TARGET_FILE:hullpoint-neighbors> ${CMAKE_CURRENT_BINARY_DIR}/determinism_neighbors)
 endif()
+# bench/plot_bench.py: its ratios from a crafted file, its table and figure
+# from a smoke run of hullpoint-bench, its refusal of a broken file.
+if(HULLPOINT_ENABLE_BENCH AND NOT HULLPOINT_HAS_CUDA)
+  add_test(NAME bench_plot
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_plot.py $<TARGET_FILE:hullpoint-bench>
+            ${PROJECT_SOURCE_DIR}/bench/plot_bench.py ${CMAKE_CURRENT_BINARY_DIR}/bench_plot)
+  set_tests_properties(bench_plot PROPERTIES SKIP_RETURN_CODE 77)
+endif()
