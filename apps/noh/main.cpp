@@ -34,6 +34,7 @@
 #include <hullpoint/io/progress.hpp>
 #include <hullpoint/kernels/dual_hydro_step.hpp>
 #include <hullpoint/kernels/materials/ideal_gas.hpp>
+#include <hullpoint/kernels/problems/dual_totals.hpp>
 #include <hullpoint/kernels/problems/noh_metrics.hpp>
 #include <hullpoint/kernels/problems/noh_setup.hpp>
 
@@ -91,7 +92,7 @@ int run(const noh_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
     auto init = hullpoint::noh::initial_state<Geometry>(space, cfg.setup);
     y.stress = init.stress;
     y.velocity = init.velocity;
-    energy_initial = hullpoint::noh::total_energy(y.stress, y.velocity);
+    energy_initial = hullpoint::total_energy(y.stress, y.velocity);
     files.clear_earlier_run({"summary.json", "profile.csv", "profile.png"}, opt.quiet);
     const auto failure = hullpoint::app::initial_neighbors(space, y, params, cfg.setup.spacing);
     if (!failure.empty()) return hullpoint::app::initial_failure(app_name, space, y, cfg.deck, failure, opt.out);
@@ -144,8 +145,8 @@ int run(const noh_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   summary["density_L2"] = err.l2;
   summary["density_Linf"] = err.linf;
   summary["total_energy_initial"] = energy_initial;
-  summary["total_energy_final"] = hullpoint::noh::total_energy(y.stress, y.velocity);
-  summary["total_mass"] = hullpoint::noh::total_mass(y.stress);
+  summary["total_energy_final"] = hullpoint::total_energy(y.stress, y.velocity);
+  summary["total_mass"] = hullpoint::total_mass(y.stress);
   summary["complete"] = stepped;
   if (!failure.empty()) summary["error"] = failure;
   hullpoint::io::write_summary(opt.out / "summary.json", summary);

@@ -38,6 +38,7 @@
 #include <hullpoint/kernels/materials/j2_plasticity.hpp>
 #include <hullpoint/kernels/materials/johnson_cook.hpp>
 #include <hullpoint/kernels/materials/mie_gruneisen.hpp>
+#include <hullpoint/kernels/problems/dual_totals.hpp>
 #include <hullpoint/kernels/problems/taylor_metrics.hpp>
 #include <hullpoint/kernels/problems/taylor_setup.hpp>
 
@@ -100,23 +101,23 @@ int run(const taylor_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
     auto init = hullpoint::taylor::initial_state<Geometry>(space, cfg.setup, cfg.eos);
     y.stress = init.stress;
     y.velocity = init.velocity;
-    kinetic_initial = hullpoint::taylor::kinetic_energy(y.velocity);
+    kinetic_initial = hullpoint::kinetic_energy(y.velocity);
     files.clear_earlier_run({"summary.json", "outline.csv", "outline.png"}, opt.quiet);
     const auto failure = hullpoint::app::initial_neighbors(space, y, params, cfg.setup.spacing);
     if (!failure.empty()) return hullpoint::app::initial_failure(app_name, space, y, cfg.deck, failure, opt.out);
     // The growth cap turns a deck's dt_initial into the first step's bound.
     if (cfg.dt_initial > 0.0) y.dt_last = cfg.dt_initial / cfg.hydro.growth_cap;
   }
-  const double mass_initial = hullpoint::taylor::sum_of(y.stress.mass);
+  const double mass_initial = hullpoint::sum_of(y.stress.mass);
 
   const auto wall_start = std::chrono::steady_clock::now();
   if (!opt.restart) files.begin(y);
   const std::int64_t first_step = y.steps;
   hullpoint::io::Progress progress(y.t, cfg.t_max, opt.quiet);
   hullpoint::DualHydroStepper<Geometry, Solid, Space> stepper(space, y, material(cfg), params);
-  double kinetic = hullpoint::taylor::kinetic_energy(y.velocity);
+  double kinetic = hullpoint::kinetic_energy(y.velocity);
   const auto at_rest = [&](const hullpoint::DualHydroState<Geometry, Mem>& s) {
-    kinetic = hullpoint::taylor::kinetic_energy(s.velocity);
+    kinetic = hullpoint::kinetic_energy(s.velocity);
     return kinetic < cfg.rest_fraction * kinetic_initial;
   };
   const std::string failure = hullpoint::app::run_steps(stepper, y, cfg.t_max, cfg.max_steps, files, progress, at_rest);
@@ -161,10 +162,10 @@ int run(const taylor_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   summary["kinetic_energy_initial"] = kinetic_initial;
   summary["kinetic_energy_final"] = kinetic;
   summary["kinetic_energy_fraction"] = kinetic_initial > 0.0 ? kinetic / kinetic_initial : 0.0;
-  summary["internal_energy_final"] = hullpoint::taylor::internal_energy(y.stress);
-  summary["axial_momentum_final"] = hullpoint::taylor::axial_momentum(y.velocity);
+  summary["internal_energy_final"] = hullpoint::internal_energy(y.stress);
+  summary["axial_momentum_final"] = hullpoint::axial_momentum(y.velocity);
   summary["max_plastic_strain"] = hullpoint::taylor::max_plastic_strain(outline);
-  summary["total_mass"] = hullpoint::taylor::sum_of(y.stress.mass);
+  summary["total_mass"] = hullpoint::sum_of(y.stress.mass);
   summary["total_mass_initial"] = mass_initial;
   if (cfg.measured_length) {
     summary["final_length_measured_cm"] = *cfg.measured_length;

@@ -3,6 +3,7 @@
 // exact shock radius within one spacing, overall and along each ray; known
 // perturbations give known errors; stray points and a wall-heating dip do
 // not move the shock; mass and energy of the initial state are closed forms.
+#include <hullpoint/kernels/problems/dual_totals.hpp>
 #include <hullpoint/kernels/problems/noh_exact.hpp>
 #include <hullpoint/kernels/problems/noh_metrics.hpp>
 #include <hullpoint/kernels/problems/noh_setup.hpp>
@@ -167,8 +168,8 @@ TEST_CASE("shock rays in 3D and a profile built from the initial state", "[noh][
 
   // M = rho0 pi L^3 on both sets; all of the energy is kinetic, M u0^2 / 2.
   const double M = 3.14159265358979323846 * 1e6;
-  CHECK(noh::total_mass(state.stress) == Approx(M).epsilon(1e-12));
-  CHECK(noh::total_energy(state.stress, state.velocity) == Approx(0.5 * M).epsilon(1e-12));
+  CHECK(hullpoint::total_mass(state.stress) == Approx(M).epsilon(1e-12));
+  CHECK(hullpoint::total_energy(state.stress, state.velocity) == Approx(0.5 * M).epsilon(1e-12));
   std::vector<double> m = {1.0, 2.0}, e = {0.5, 0.25}, u = {1.0, 0.0, 0.0, 2.0};
   CHECK(noh::total_mass(m) == 3.0);
   CHECK(noh::internal_energy(m, e) == 1.0);

@@ -9,6 +9,7 @@
 #include <hullpoint/kernels/dual_hydro_step.hpp>
 #include <hullpoint/kernels/dual_neighbors.hpp>
 #include <hullpoint/kernels/materials/copper.hpp>
+#include <hullpoint/kernels/problems/dual_totals.hpp>
 #include <hullpoint/kernels/problems/taylor_metrics.hpp>
 #include <hullpoint/kernels/problems/taylor_setup.hpp>
 
@@ -142,9 +143,9 @@ TEMPLATE_LIST_TEST_CASE("a short Taylor run keeps its invariants", "[taylor][ste
   hullpoint::DualHydroStepper<hullpoint::Axisymmetric2D, Solid, Space> stepper(
       space, y, Solid{rod.eos, hullpoint::ofhc_copper::strength()}, rod.params);
 
-  const double mass_s = hullpoint::taylor::sum_of(y.stress.mass);
-  const double mass_v = hullpoint::taylor::sum_of(y.velocity.mass);
-  const double ke0 = hullpoint::taylor::kinetic_energy(y.velocity);
+  const double mass_s = hullpoint::sum_of(y.stress.mass);
+  const double mass_v = hullpoint::sum_of(y.velocity.mass);
+  const double ke0 = hullpoint::kinetic_energy(y.velocity);
   CHECK(ke0 == Approx(0.5 * s.rho0 * pi * s.radius * s.radius * s.length * s.impact_speed * s.impact_speed));
   double length = s.length, footprint = s.radius;
   for (int k = 0; k < 20; ++k) {
@@ -164,14 +165,14 @@ TEMPLATE_LIST_TEST_CASE("a short Taylor run keeps its invariants", "[taylor][ste
       CHECK(o.temperature[i] >= s.T_room);
       if (o.on_wall(i)) CHECK(o.z(i) == 0.0);  // u_z = 0 on the wall
     }
-    CHECK(hullpoint::taylor::kinetic_energy(y.velocity) <= ke0);
+    CHECK(hullpoint::kinetic_energy(y.velocity) <= ke0);
   }
   CHECK(y.t > 0.5);  // the time step is of order 0.08 us
   CHECK(length < s.length);
   CHECK(footprint > s.radius);
   CHECK(hullpoint::taylor::max_plastic_strain(hullpoint::taylor::make_outline(y.stress, y.velocity)) > 0.0);
-  CHECK(hullpoint::taylor::sum_of(y.stress.mass) == mass_s);
-  CHECK(hullpoint::taylor::sum_of(y.velocity.mass) == mass_v);
+  CHECK(hullpoint::sum_of(y.stress.mass) == mass_s);
+  CHECK(hullpoint::sum_of(y.velocity.mass) == mass_v);
 }
 
 // Q1 takes the bulk sound speed (METHOD 5.3), the time step the longitudinal

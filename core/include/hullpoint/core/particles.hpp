@@ -72,6 +72,15 @@ StressPoints<Geometry::dim, Mem> make_stress_points(int n, const std::string& pr
   return StressPoints<Geometry::dim, Mem>(n, Geometry::stress_components, prefix);
 }
 
+// Both sets of the dual scheme, as a problem's setup makes them.
+template <class Geometry, class Mem = Kokkos::DefaultExecutionSpace::memory_space>
+struct DualPoints {
+  using geometry = Geometry;
+  static constexpr int dim = Geometry::dim;
+  StressPoints<Geometry::dim, Mem> stress;
+  VelocityPoints<Geometry::dim, Mem> velocity;
+};
+
 // One set carrying every field: the collocation variant.
 template <int Dim, class Mem = Kokkos::DefaultExecutionSpace::memory_space>
 struct CollocatedPoints : StressPoints<Dim, Mem> {

@@ -6,7 +6,8 @@
 //     over all points and along each symmetry axis and the diagonal;
 //   plateau density: mean over 0.25 r_s < R < 0.75 r_s (r_s exact);
 //   density L1 / L2 / Linf errors against the exact solution over R < 1.5 r_s;
-//   total mass and energy.
+//   total mass and energy of profile-like host arrays (of a dual state:
+//   dual_totals.hpp).
 // Host only; a profile is built from the stress points (any memory space).
 
 #include <hullpoint/core/geometry.hpp>
@@ -240,32 +241,6 @@ inline double kinetic_energy(const std::vector<double>& mass, const std::vector<
     for (int a = 0; a < dim; ++a) u2 += u[i * dim + a] * u[i * dim + a];
     sum += 0.5 * mass[i] * u2;
   }
-  return sum;
-}
-
-// Total energy of a dual state: internal energy on the stress points plus
-// kinetic energy on the velocity points (which carry the motion).
-template <int Dim, class Mem>
-double total_energy(const StressPoints<Dim, Mem>& sp, const VelocityPoints<Dim, Mem>& vp) {
-  auto ms = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sp.mass);
-  auto e = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sp.e);
-  auto mv = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), vp.mass);
-  auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), vp.u);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < ms.extent(0); ++i) sum += ms(i) * e(i);
-  for (std::size_t i = 0; i < mv.extent(0); ++i) {
-    double u2 = 0.0;
-    for (int a = 0; a < Dim; ++a) u2 += u(i, a) * u(i, a);
-    sum += 0.5 * mv(i) * u2;
-  }
-  return sum;
-}
-
-template <int Dim, class Mem>
-double total_mass(const StressPoints<Dim, Mem>& sp) {
-  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sp.mass);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < m.extent(0); ++i) sum += m(i);
   return sum;
 }
 

@@ -44,12 +44,7 @@ struct Setup {
 };
 
 template <class Geometry, class Mem>
-struct State {
-  using geometry = Geometry;
-  static constexpr int dim = Geometry::dim;
-  StressPoints<Geometry::dim, Mem> stress;
-  VelocityPoints<Geometry::dim, Mem> velocity;
-};
+using State = DualPoints<Geometry, Mem>;
 
 // Cells per axis, extent / spacing; throws unless it is a whole number >= 2.
 inline int lattice_cells(const Setup& s) {

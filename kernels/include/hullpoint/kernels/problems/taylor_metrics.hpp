@@ -5,8 +5,8 @@
 //               (they form the top and the wall layer);
 //   footprint:  largest radius (rz: r; 3D: sqrt(x^2 + y^2)) of the stress
 //               points on the wall (flagged symmetry on the z axis);
-//   kinetic energy sum m |u|^2 / 2 over the velocity points, which carry the
-//   motion; the largest equivalent plastic strain; total masses.
+//   the largest equivalent plastic strain. Energies, momentum and masses of
+//   the point sets: dual_totals.hpp.
 
 #include <hullpoint/core/particle_flags.hpp>
 #include <hullpoint/core/particles.hpp>
@@ -94,48 +94,6 @@ inline double max_plastic_strain(const Outline& o) {
   double m = 0.0;
   for (double e : o.eps_p) m = std::max(m, e);
   return m;
-}
-
-// sum m |u|^2 / 2 over the velocity points.
-template <int Dim, class Mem>
-double kinetic_energy(const VelocityPoints<Dim, Mem>& vp) {
-  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), vp.mass);
-  auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), vp.u);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < m.extent(0); ++i) {
-    double u2 = 0.0;
-    for (int a = 0; a < Dim; ++a) u2 += u(i, a) * u(i, a);
-    sum += 0.5 * m(i) * u2;
-  }
-  return sum;
-}
-
-// sum m u_z over the velocity points (z the last axis).
-template <int Dim, class Mem>
-double axial_momentum(const VelocityPoints<Dim, Mem>& vp) {
-  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), vp.mass);
-  auto u = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), vp.u);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < m.extent(0); ++i) sum += m(i) * u(i, Dim - 1);
-  return sum;
-}
-
-// sum m e over the stress points.
-template <int Dim, class Mem>
-double internal_energy(const StressPoints<Dim, Mem>& sp) {
-  auto m = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sp.mass);
-  auto e = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), sp.e);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < m.extent(0); ++i) sum += m(i) * e(i);
-  return sum;
-}
-
-template <class View>
-double sum_of(const View& v) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  double sum = 0.0;
-  for (std::size_t i = 0; i < h.extent(0); ++i) sum += h(i);
-  return sum;
 }
 
 }  // namespace hullpoint::taylor

@@ -52,12 +52,7 @@ struct Setup {
 };
 
 template <class Geometry, class Mem>
-struct State {
-  using geometry = Geometry;
-  static constexpr int dim = Geometry::dim;
-  StressPoints<Geometry::dim, Mem> stress;
-  VelocityPoints<Geometry::dim, Mem> velocity;
-};
+using State = DualPoints<Geometry, Mem>;
 
 // Cells along an extent: round(extent / spacing), at least 2.
 inline int axis_cells(double extent, double spacing, const char* what) {
