@@ -132,7 +132,6 @@ TextProblem first_unreadable_text(std::string_view text) {
             return c.problem("the character " + code_point(decode(text, c.k)) +
                              " follows a line-ending backslash, which this build's TOML reader (toml++ 3.3) "
                              "cannot parse; put an ASCII character before it");
-          line_start = false;
           continue;
         }
         if (ch == '\\') { c.skip(2); continue; }

@@ -5,11 +5,11 @@
 // (the dual velocity/stress points).
 
 #include <hullpoint/core/error.hpp>
+#include <hullpoint/core/format_number.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/neighbor_list.hpp>
 #include <hullpoint/core/views.hpp>
 #include <hullpoint/kernels/detail/cell_list.hpp>
-#include <hullpoint/core/format_number.hpp>
 #include <hullpoint/kernels/detail/radius_query.hpp>
 
 #include <cmath>

@@ -246,13 +246,13 @@ class DualHydroStepper {
     const auto material = material_;
     const auto rho = s.rho, e = s.e, p = s.p, c = s.c, c_bulk = c_bulk_;
     const double G = shear_modulus(material.strength);
-    const bool bulk = solid_;
+    const bool solid = solid_;
     Kokkos::parallel_for(
         "hullpoint::dual_hydro::eos", Kokkos::RangePolicy<ExecSpace>(space_, 0, s.size()), KOKKOS_LAMBDA(int i) {
           p(i) = material.eos.pressure(rho(i), e(i));
           const double cb = material.eos.sound_speed(rho(i), e(i));
-          c(i) = G > 0.0 ? math::sqrt(cb * cb + 4.0 * G / (3.0 * rho(i))) : cb;
-          if (bulk) c_bulk(i) = cb;
+          c(i) = solid ? math::sqrt(cb * cb + 4.0 * G / (3.0 * rho(i))) : cb;
+          if (solid) c_bulk(i) = cb;
         });
   }
 
