@@ -41,28 +41,28 @@ KOKKOS_FORCEINLINE_FUNCTION Mat<2> mls_inverse(const Mat<2>& A, double max_condi
 }
 
 KOKKOS_FORCEINLINE_FUNCTION Mat<3> mls_inverse(const Mat<3>& A, double max_condition, int& rank) {
-  Mat<3> adj;
-  adj(0, 0) = A(1, 1) * A(2, 2) - A(1, 2) * A(2, 1);
-  adj(0, 1) = A(0, 2) * A(2, 1) - A(0, 1) * A(2, 2);
-  adj(0, 2) = A(0, 1) * A(1, 2) - A(0, 2) * A(1, 1);
-  adj(1, 0) = A(1, 2) * A(2, 0) - A(1, 0) * A(2, 2);
-  adj(1, 1) = A(0, 0) * A(2, 2) - A(0, 2) * A(2, 0);
-  adj(1, 2) = A(0, 2) * A(1, 0) - A(0, 0) * A(1, 2);
-  adj(2, 0) = A(1, 0) * A(2, 1) - A(1, 1) * A(2, 0);
-  adj(2, 1) = A(0, 1) * A(2, 0) - A(0, 0) * A(2, 1);
-  adj(2, 2) = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
-  const double det = A(0, 0) * adj(0, 0) + A(0, 1) * adj(1, 0) + A(0, 2) * adj(2, 0);
-  double fa = 0.0, fadj = 0.0;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) {
-      fa += A(r, c) * A(r, c);
-      fadj += adj(r, c) * adj(r, c);
-    }
+  // Six named entries, not loops over the matrix: GCC's SLP vectoriser packs
+  // such loops into pairs assembled through the stack, and the store-to-load
+  // forwarding stalls cost more than the arithmetic.
+  const double a = A(0, 0), d = A(1, 1), f = A(2, 2);
+  const double b = 0.5 * (A(0, 1) + A(1, 0)), c = 0.5 * (A(0, 2) + A(2, 0)), e = 0.5 * (A(1, 2) + A(2, 1));
+  const double i00 = d * f - e * e, i01 = c * e - b * f, i02 = b * e - c * d;
+  const double i11 = a * f - c * c, i12 = b * c - a * e, i22 = a * d - b * b;
+  const double det = a * i00 + b * i01 + c * i02;
+  const double fa = a * a + d * d + f * f + 2.0 * (b * b + c * c + e * e);
+  const double fadj = i00 * i00 + i11 * i11 + i22 * i22 + 2.0 * (i01 * i01 + i02 * i02 + i12 * i12);
   // kappa_F = ||A||_F ||adj A||_F / det
   if (det > 0.0 && fa * fadj <= max_condition * max_condition * det * det) {
     rank = 3;
-    adj *= 1.0 / det;
-    return adj;
+    const double s = 1.0 / det;
+    Mat<3> inv;
+    inv(0, 0) = i00 * s;
+    inv(1, 1) = i11 * s;
+    inv(2, 2) = i22 * s;
+    inv(0, 1) = inv(1, 0) = i01 * s;
+    inv(0, 2) = inv(2, 0) = i02 * s;
+    inv(1, 2) = inv(2, 1) = i12 * s;
+    return inv;
   }
   return sym_pseudo_inverse(A, 1.0 / max_condition, rank);
 }
@@ -80,20 +80,17 @@ KOKKOS_FORCEINLINE_FUNCTION Vec<D> mat_vec(const Mat<D>& A, const Vec<D>& x) {
   return y;
 }
 
-// A += w d d^T on the upper triangle only (the per-neighbour sums of the
-// walks); mirror_upper() completes the matrix once the walk is done.
+// A += w d d^T, the per-neighbour sum of the walks. The whole matrix, not
+// the upper triangle: GCC's SLP vectoriser pairs the columns of each row,
+// and for a triangle it needed pairs such as (d1, d2) that it assembled
+// through the stack, where the store-to-load forwarding stalls cost a fifth
+// of the 3-D gradient; mirroring the triangle afterwards stalled the same way.
 template <int D>
-KOKKOS_FORCEINLINE_FUNCTION void add_upper_outer(Mat<D>& A, double w, const Vec<D>& d) {
+KOKKOS_FORCEINLINE_FUNCTION void add_weighted_outer(Mat<D>& A, double w, const Vec<D>& d) {
   for (int r = 0; r < D; ++r) {
     const double wr = w * d[r];
-    for (int c = r; c < D; ++c) A(r, c) += wr * d[c];
+    for (int c = 0; c < D; ++c) A(r, c) += wr * d[c];
   }
-}
-
-template <int D>
-KOKKOS_FORCEINLINE_FUNCTION void mirror_upper(Mat<D>& A) {
-  for (int r = 1; r < D; ++r)
-    for (int c = 0; c < r; ++c) A(r, c) = A(c, r);
 }
 
 template <int D, class X>

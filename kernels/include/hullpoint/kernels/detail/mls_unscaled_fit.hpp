@@ -112,7 +112,7 @@ struct CentredMoments {
     const Vec<D> d = xj - x0;
     W += w;
     dbar += w * d;
-    add_upper_outer(C, w, d);
+    add_weighted_outer(C, w, d);
     return d;
   }
 
@@ -120,9 +120,8 @@ struct CentredMoments {
   // (W |dbar|^2 > 8 tr C, or not finite): the sums about the means are then
   // to be taken in a second walk.
   KOKKOS_FORCEINLINE_FUNCTION bool centre() {
-    mirror_upper(C);
     dbar *= 1.0 / W;
-    add_outer(C, -W, dbar, dbar);
+    add_weighted_outer(C, -W, dbar);
     return W * norm2(dbar) <= 8.0 * trace(C);
   }
 };
@@ -150,7 +149,7 @@ KOKKOS_FORCEINLINE_FUNCTION bool constrained_gradient_unscaled(const Hood& h, co
   std::uint32_t st = 0;
   const bool ok = h.template walk<InverseSquare>(
       [&](int j, const Vec<D>& d, double w) {
-        add_upper_outer(B, w, d);
+        add_weighted_outer(B, w, d);
         for (int k = 0; k < K; ++k) R[k] += (w * (f(j, k) - fi[k])) * d;
       },
       max2, used, st);
@@ -159,7 +158,6 @@ KOKKOS_FORCEINLINE_FUNCTION bool constrained_gradient_unscaled(const Hood& h, co
     return true;
   }
   if (!ok) return false;
-  mirror_upper(B);
   ell = math::sqrt(max2);
   if (!InverseSquare && max2 > 0.0) {
     const double s = 1.0 / max2;
@@ -237,10 +235,9 @@ KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const Sourc
     for (int k = 0; k < kc; ++k) R[k] = Vec<D>::zero();
     h.template revisit<InverseSquare>([&](int j, const Vec<D>& xj, double w) {
       const Vec<D> e = (xj - x0) - dbar;
-      add_upper_outer(C, w, e);
+      add_weighted_outer(C, w, e);
       for (int k = 0; k < kc; ++k) R[k] += (w * (f(j, k0 + k) - fbar[k])) * e;
     });
-    mirror_upper(C);
   }
   if (!InverseSquare && max2 > 0.0) {  // both by ell^2: g = C^-1 R is unchanged
     const double s = 1.0 / max2;
