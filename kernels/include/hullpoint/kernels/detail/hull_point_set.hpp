@@ -70,29 +70,31 @@ struct IndexBits<1> {
 template <int Dim, int Cap>
 KOKKOS_INLINE_FUNCTION void canonicalize(PointSet<Dim, Cap>& S, double dup_tol, double power) {
   const int n = S.n;
-  // Positive doubles order like their bit patterns: sort integers holding
-  // |xi| with the local index in the low bits, then put the (rare) runs of
-  // equal truncated keys into full canonical order.
+  // Positive doubles order like their bit patterns: rank 32-bit integers
+  // holding the upper half of |xi| (exponent and leading mantissa bits)
+  // with the local index in the low bits, then put the runs of equal
+  // truncated keys into full canonical order. Signed 32-bit keys, because
+  // the counting loop then vectorises on every x86-64 (SSE2 has no 64-bit
+  // compare); |xi| >= 0 keeps the sign bit clear.
   constexpr int bits = IndexBits<Cap>::value;
-  constexpr std::uint64_t low = (std::uint64_t(1) << bits) - 1;
-  std::uint64_t key[Cap];
+  constexpr std::uint32_t low = (std::uint32_t(1) << bits) - 1;
+  std::int32_t key[Cap];
   for (int t = 0; t < n; ++t) {
     std::uint64_t b;
     memcpy(&b, &S.r[t], sizeof b);
-    key[t] = (b & ~low) | static_cast<std::uint64_t>(t);
+    key[t] = static_cast<std::int32_t>((static_cast<std::uint32_t>(b >> 32) & ~low) | static_cast<std::uint32_t>(t));
   }
   // Rank by counting: branch-free, the keys are distinct.
-  std::uint64_t skey[Cap];
+  std::int32_t skey[Cap];
   for (int t = 0; t < n; ++t) {
     int rank = 0;
     for (int u = 0; u < n; ++u) rank += key[u] < key[t] ? 1 : 0;
     skey[rank] = key[t];
   }
-  for (int t = 0; t < n; ++t) key[t] = skey[t];
-  for (int t = 0; t < n; ++t) S.sorted[t] = static_cast<int>(key[t] & low);
+  for (int t = 0; t < n; ++t) S.sorted[t] = static_cast<int>(skey[t] & low);
   for (int t = 0; t + 1 < n;) {
     int e = t + 1;
-    while (e < n && (key[e] >> bits) == (key[t] >> bits)) ++e;
+    while (e < n && (skey[e] >> bits) == (skey[t] >> bits)) ++e;
     for (int a = t + 1; a < e; ++a) {  // insertion sort of the run [t, e)
       const int p = S.sorted[a];
       int u = a;
