@@ -73,6 +73,18 @@ KOKKOS_INLINE_FUNCTION double norm_of(const double* v) {
   return math::sqrt(s);
 }
 
+// rel = x_j - x_i from row j of a position View; false when a coordinate
+// is not finite.
+template <int Dim, class X>
+KOKKOS_INLINE_FUNCTION bool finite_offset(const X& x, int j, const double* xi, double* rel) {
+  bool finite = true;
+  for (int a = 0; a < Dim; ++a) {
+    rel[a] = x(j, a) - xi[a];
+    finite = finite && math::isfinite(rel[a]);
+  }
+  return finite;
+}
+
 template <int Dim, int MaxC, int Cap, class TargetX, class SourceX, class Mem>
 struct SelectInteriorHull {
   static constexpr int words = (MaxC + 63) / 64;
@@ -132,12 +144,7 @@ struct SelectInteriorHull {
       const int j = candidates.indices(c0 + k);
       if (collocated && j == i) continue;
       double rel[Dim];
-      bool finite = true;
-      for (int a = 0; a < Dim; ++a) {
-        rel[a] = sources_x(j, a) - xi[a];
-        finite = finite && math::isfinite(rel[a]);
-      }
-      if (!finite) {
+      if (!finite_offset<Dim>(sources_x, j, xi, rel)) {
         st |= not_finite;
         continue;
       }
@@ -185,12 +192,7 @@ struct SelectInteriorHull {
         }
         if (collocated && j == i) continue;
         Vec<Dim> rel;
-        bool finite = true;
-        for (int a = 0; a < Dim; ++a) {
-          rel[a] = sources_x(j, a) - xi[a];
-          finite = finite && math::isfinite(rel[a]);
-        }
-        if (!finite) {
+        if (!finite_offset<Dim>(sources_x, j, xi, rel.v)) {
           st |= not_finite;
           continue;
         }
@@ -292,12 +294,7 @@ struct SelectInteriorHull {
           const int b = shielding.indices(k);
           if (b == i) continue;
           double rel[Dim], v[Dim];
-          bool finite = true;
-          for (int a = 0; a < Dim; ++a) {
-            rel[a] = targets_x(b, a) - xi[a];
-            finite = finite && math::isfinite(rel[a]);
-          }
-          if (!finite) {
+          if (!finite_offset<Dim>(targets_x, b, xi, rel)) {
             st |= not_finite;
             continue;
           }
