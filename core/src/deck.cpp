@@ -103,10 +103,6 @@ void collect(const toml::table& table, const std::string& prefix, std::vector<st
   }
 }
 
-}  // namespace
-
-namespace {
-
 // Parses text under the deck's name; a syntax error names line and column.
 toml::table parse_text(const std::string& text, const std::string& name) {
   const auto bad = detail::first_unreadable_text(text);

@@ -170,8 +170,16 @@ TEST_CASE("shock rays in 3D and a profile built from the initial state", "[noh][
   const double M = 3.14159265358979323846 * 1e6;
   CHECK(hullpoint::total_mass(state.stress) == Approx(M).epsilon(1e-12));
   CHECK(hullpoint::total_energy(state.stress, state.velocity) == Approx(0.5 * M).epsilon(1e-12));
-  std::vector<double> m = {1.0, 2.0}, e = {0.5, 0.25}, u = {1.0, 0.0, 0.0, 2.0};
-  CHECK(noh::total_mass(m) == 3.0);
-  CHECK(noh::internal_energy(m, e) == 1.0);
-  CHECK(noh::kinetic_energy(m, u, 2) == 0.5 + 4.0);
+  // Two points with known sums: masses 1 and 2, e 0.5 and 0.25, u (1, 0) and (0, 2).
+  hullpoint::StressPoints<2, Kokkos::HostSpace> sp(2, 3);
+  hullpoint::VelocityPoints<2, Kokkos::HostSpace> vp(2);
+  sp.mass(0) = vp.mass(0) = 1.0;
+  sp.mass(1) = vp.mass(1) = 2.0;
+  sp.e(0) = 0.5;
+  sp.e(1) = 0.25;
+  vp.u(0, 0) = 1.0;
+  vp.u(1, 1) = 2.0;
+  CHECK(hullpoint::total_mass(sp) == 3.0);
+  CHECK(hullpoint::internal_energy(sp) == 1.0);
+  CHECK(hullpoint::kinetic_energy(vp) == 0.5 + 4.0);
 }

@@ -80,19 +80,6 @@ KOKKOS_FORCEINLINE_FUNCTION Vec<D> mat_vec(const Mat<D>& A, const Vec<D>& x) {
   return y;
 }
 
-// A += w d d^T, the per-neighbour sum of the walks. The whole matrix, not
-// the upper triangle: GCC's SLP vectoriser pairs the columns of each row,
-// and for a triangle it needed pairs such as (d1, d2) that it assembled
-// through the stack, where the store-to-load forwarding stalls cost a fifth
-// of the 3-D gradient; mirroring the triangle afterwards stalled the same way.
-template <int D>
-KOKKOS_FORCEINLINE_FUNCTION void add_weighted_outer(Mat<D>& A, double w, const Vec<D>& d) {
-  for (int r = 0; r < D; ++r) {
-    const double wr = w * d[r];
-    for (int c = 0; c < D; ++c) A(r, c) += wr * d[c];
-  }
-}
-
 template <int D, class X>
 KOKKOS_FORCEINLINE_FUNCTION Vec<D> load_point(const X& x, int i) {
   Vec<D> v;

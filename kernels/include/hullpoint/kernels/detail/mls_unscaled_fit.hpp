@@ -12,6 +12,10 @@
 // the walk finds one (min r^2 <= tol^2 max r^2) these functions return false
 // and the caller takes the general path, which excludes and flags it.
 // Results agree with the general path to round-off.
+// The moment sums add the whole w d d^T (add_outer), not its upper triangle:
+// GCC's SLP vectoriser pairs the columns of each row, and for a triangle it
+// assembled pairs such as (d1, d2) through the stack, where store-to-load
+// forwarding stalls cost a fifth of the 3-D gradient.
 
 #include <hullpoint/core/sym_tensor.hpp>
 #include <hullpoint/kernels/detail/mls_fit.hpp>
@@ -112,7 +116,7 @@ struct CentredMoments {
     const Vec<D> d = xj - x0;
     W += w;
     dbar += w * d;
-    add_weighted_outer(C, w, d);
+    add_outer(C, w, d, d);
     return d;
   }
 
@@ -121,7 +125,7 @@ struct CentredMoments {
   // to be taken in a second walk.
   KOKKOS_FORCEINLINE_FUNCTION bool centre() {
     dbar *= 1.0 / W;
-    add_weighted_outer(C, -W, dbar);
+    add_outer(C, -W, dbar, dbar);
     return W * norm2(dbar) <= 8.0 * trace(C);
   }
 };
@@ -149,7 +153,7 @@ KOKKOS_FORCEINLINE_FUNCTION bool constrained_gradient_unscaled(const Hood& h, co
   std::uint32_t st = 0;
   const bool ok = h.template walk<InverseSquare>(
       [&](int j, const Vec<D>& d, double w) {
-        add_weighted_outer(B, w, d);
+        add_outer(B, w, d, d);
         for (int k = 0; k < K; ++k) R[k] += (w * (f(j, k) - fi[k])) * d;
       },
       max2, used, st);
@@ -235,7 +239,7 @@ KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const Sourc
     for (int k = 0; k < kc; ++k) R[k] = Vec<D>::zero();
     h.template revisit<InverseSquare>([&](int j, const Vec<D>& xj, double w) {
       const Vec<D> e = (xj - x0) - dbar;
-      add_weighted_outer(C, w, e);
+      add_outer(C, w, e, e);
       for (int k = 0; k < kc; ++k) R[k] += (w * (f(j, k0 + k) - fbar[k])) * e;
     });
   }

@@ -5,9 +5,8 @@
 //     plateau and pre-shock densities (40 for the spherical gamma = 5/3 case),
 //     over all points and along each symmetry axis and the diagonal;
 //   plateau density: mean over 0.25 r_s < R < 0.75 r_s (r_s exact);
-//   density L1 / L2 / Linf errors against the exact solution over R < 1.5 r_s;
-//   total mass and energy of profile-like host arrays (of a dual state:
-//   dual_totals.hpp).
+//   density L1 / L2 / Linf errors against the exact solution over R < 1.5 r_s.
+// Mass and energy of a dual state: dual_totals.hpp.
 // Host only; a profile is built from the stress points (any memory space).
 
 #include <hullpoint/core/geometry.hpp>
@@ -222,26 +221,6 @@ inline DensityErrors density_errors(const Profile& profile, const Exact& exact, 
   out.l1 = l1 / w_sum;
   out.l2 = std::sqrt(l2 / w_sum);
   return out;
-}
-
-inline double total_mass(const std::vector<double>& mass) { return std::accumulate(mass.begin(), mass.end(), 0.0); }
-
-// sum m e over the stress points.
-inline double internal_energy(const std::vector<double>& mass, const std::vector<double>& e) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < mass.size() && i < e.size(); ++i) sum += mass[i] * e[i];
-  return sum;
-}
-
-// sum m |u|^2 / 2 over the velocity points; u row-major (n, dim).
-inline double kinetic_energy(const std::vector<double>& mass, const std::vector<double>& u, int dim) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < mass.size(); ++i) {
-    double u2 = 0.0;
-    for (int a = 0; a < dim; ++a) u2 += u[i * dim + a] * u[i * dim + a];
-    sum += 0.5 * mass[i] * u2;
-  }
-  return sum;
 }
 
 }  // namespace hullpoint::noh
