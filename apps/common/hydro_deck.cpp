@@ -5,7 +5,7 @@ namespace hullpoint::app {
 const std::vector<std::string>& hydro_deck_keys() {
   static const std::vector<std::string> keys = {
       "viscosity.a1",      "viscosity.a2",      "viscosity.q1_form",
-      "viscosity.q2_form", "viscosity.hoop_q1", "viscosity.hoop_q2",
+      "viscosity.q2_form", "viscosity.hoop_q1", "viscosity.hoop_q2", "viscosity.q2_limiter",
       "stabilization.hourglass_linear",         "stabilization.hourglass_quadratic",
       "neighbors.blend",   "neighbors.initial_radius", "neighbors.free_surface_affine",
       "time.cfl",          "time.growth_cap"};
@@ -32,6 +32,9 @@ HydroDeck read_hydro_deck(const io::Deck& deck, const HydroDeck& defaults) {
       io::require_one_of(deck, "viscosity.q2_form", {"normalized", "continuous", "plain_sum"}, defaults.q2_form);
   h.hoop_q1 = deck.boolean("viscosity.hoop_q1", defaults.hoop_q1);
   h.hoop_q2 = deck.boolean("viscosity.hoop_q2", defaults.hoop_q2);
+  h.q2_limiter = deck.boolean("viscosity.q2_limiter", defaults.q2_limiter);
+  if (h.q2_limiter && h.q2_form != "normalized")
+    deck.fail("viscosity.q2_limiter", "works on the (V2) form only: set q2_form = \"normalized\" or leave it out");
   h.hourglass_linear = io::require_nonnegative(deck, "stabilization.hourglass_linear", defaults.hourglass_linear);
   h.hourglass_quadratic =
       io::require_nonnegative(deck, "stabilization.hourglass_quadratic", defaults.hourglass_quadratic);
@@ -56,6 +59,7 @@ DualHydroParams hydro_params(const HydroDeck& h, std::uint32_t symmetry_planes) 
                                               : Q2Form::normalized;
   p.viscosity.hoop_q1 = h.hoop_q1;
   p.viscosity.hoop_q2 = h.hoop_q2;
+  p.viscosity.q2_limiter = h.q2_limiter;
   p.hourglass.linear = h.hourglass_linear;
   p.hourglass.quadratic = h.hourglass_quadratic;
   p.hull.blend = h.blend;

@@ -7,6 +7,8 @@
 //                  the non-symmetric (V4), is refused: the stepper's Q is symmetric)
 //                q2_form = "normalized" | "continuous" | "plain_sum"   optional ("normalized")
 //                hoop_q1, hoop_q2 = true | false (rz hoop viscosity, METHOD 5.7)   optional (true)
+//                q2_limiter = true | false (ViscosityParams::q2_limiter; needs
+//                  q2_form "normalized")                        optional (false)
 //   [stabilization] hourglass_linear >= 0, hourglass_quadratic >= 0   optional (1, 0; 0, 0: off)
 //   [neighbors]  blend in [0, 1]                                 optional (0.75)
 //                initial_radius >= 1 (in spacings): the first step's
@@ -42,6 +44,7 @@ struct HydroDeck {
   // in-plane Q pulls the gas onto the axis and the Noh rz run fails.
   bool hoop_q1 = true;
   bool hoop_q2 = true;
+  bool q2_limiter = false;  // ViscosityParams::q2_limiter
   double hourglass_linear = 1.0;  // HourglassParams
   double hourglass_quadratic = 0.0;
   double blend = 0.75;

@@ -148,6 +148,16 @@ struct DeviceSet {
         list(device_list<Space>(ps.nbrs)) {}
 };
 
+// A rank-2 View's rows, row-major on the host.
+template <class View>
+std::vector<double> host_rows(const View& v) {
+  auto h = to_host(v);
+  std::vector<double> out(h.extent(0) * h.extent(1));
+  for (std::size_t i = 0; i < h.extent(0); ++i)
+    for (std::size_t k = 0; k < h.extent(1); ++k) out[i * h.extent(1) + k] = h(i, k);
+  return out;
+}
+
 // Q as host rows: packed (stress_components) or full (gradient_components).
 template <class Geometry, class Space>
 std::vector<double> compute_q(const PointSet& ps, const ViscosityParams& p, bool full) {
@@ -158,11 +168,7 @@ std::vector<double> compute_q(const PointSet& ps, const ViscosityParams& p, bool
     hullpoint::tensor_viscosity_full<Geometry>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, q);
   else
     hullpoint::tensor_viscosity<Geometry>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, q);
-  auto h = to_host(q);
-  std::vector<double> out(static_cast<std::size_t>(ps.ns()) * nc);
-  for (int i = 0; i < ps.ns(); ++i)
-    for (int k = 0; k < nc; ++k) out[static_cast<std::size_t>(i) * nc + k] = h(i, k);
-  return out;
+  return host_rows(q);
 }
 
 template <class Geometry, class Space>
@@ -595,6 +601,89 @@ void time_step_lattice() {
   CHECK(compute_dt<Geometry, Space>(empty, p, cfl) == hullpoint::unlimited_time_step);
 }
 
+// --- The Q2 limiter (ViscosityParams::q2_limiter) ----------------------------
+
+// Gradient rows (n, gradient_components) holding the in-plane/3-D L
+// (row-major dim x dim) on every row, the rz hoop entry 0.
+template <class Geometry, class Space>
+TensorView<typename Space::memory_space> gradient_rows(const std::vector<double>& L, int n) {
+  constexpr int d = Geometry::dim, ng = Geometry::gradient_components;
+  std::vector<double> h(static_cast<std::size_t>(n) * ng, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < d * d; ++k) h[static_cast<std::size_t>(i) * ng + k] = L[k];
+  return to_device_2d<Space>(h, n, ng, "hullpoint::test::L");
+}
+
+// Packed Q with the limiter on, L_s at every stress and L_v at every velocity point.
+template <class Geometry, class Space>
+std::vector<double> compute_limited_q(const PointSet& ps, ViscosityParams p, const std::vector<double>& L_s,
+                                      const std::vector<double>& L_v) {
+  DeviceSet<Space> d(ps);
+  const int nc = Geometry::stress_components;
+  Kokkos::View<double**, Kokkos::LayoutLeft, typename Space::memory_space> q("hullpoint::test::Q", ps.ns(), nc);
+  p.q2_limiter = true;
+  const hullpoint::Q2LimiterGradients<typename Space::memory_space> g{gradient_rows<Geometry, Space>(L_s, ps.ns()),
+                                                                     gradient_rows<Geometry, Space>(L_v, ps.nv())};
+  hullpoint::tensor_viscosity<Geometry>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, g, q);
+  return host_rows(q);
+}
+
+// Uniform compression u = -eps x on a jittered lattice, hoop terms on in rz:
+// with the exact gradient at both ends (phi = 1) Q is Q1 alone; with none at
+// the velocity points (phi = 0) Q is the unlimited Q; with twice the
+// gradient there (r = 1/2, phi = 1/4 on every pair) Q2 and the hoop Q2 are
+// (1 - 1/4)^2 = 9/16 of the unlimited ones.
+template <class Geometry, class Space>
+void limiter_uniform_compression() {
+  constexpr int d = Geometry::dim;
+  const double eps = 0.9;
+  const std::array<double, 3> origin = {Geometry::axisymmetric ? 0.5 : -0.3, 0.2, -0.1};
+  PointSet ps = staggered_lattice(d, d == 2 ? 5 : 3, 0.1, origin, 0.2, 7);
+  affine_velocity(ps, scaled_identity(d, -eps), {0.0, 0.0, 0.0});
+  ViscosityParams p = params(Q2Form::normalized, Q1Form::symmetrized);
+  p.hoop_q1 = p.hoop_q2 = Geometry::axisymmetric;
+  ViscosityParams first_order_only = p;
+  first_order_only.a2 = 0.0;
+  const auto L = scaled_identity(d, -eps);
+  const auto unlimited = compute_q<Geometry, Space>(ps, p, false);
+  const auto q1 = compute_q<Geometry, Space>(ps, first_order_only, false);
+  const auto smooth = compute_limited_q<Geometry, Space>(ps, p, L, L);
+  const auto edge = compute_limited_q<Geometry, Space>(ps, p, L, scaled_identity(d, 0.0));
+  const auto steeper = compute_limited_q<Geometry, Space>(ps, p, L, scaled_identity(d, -2.0 * eps));
+  double scale = 0.0, q2_size = 0.0;
+  for (std::size_t k = 0; k < unlimited.size(); ++k) {
+    scale = std::max(scale, std::abs(unlimited[k]));
+    q2_size = std::max(q2_size, std::abs(unlimited[k] - q1[k]));
+  }
+  const double tol = rel_tol * scale;
+  REQUIRE(q2_size > 1e6 * tol);  // the unlimited Q2 is there to remove
+  for (std::size_t k = 0; k < unlimited.size(); ++k) {
+    INFO("entry " << k);
+    CHECK(std::abs(smooth[k] - q1[k]) <= tol);
+    CHECK(std::abs(edge[k] - unlimited[k]) <= tol);
+    CHECK(std::abs(steeper[k] - (q1[k] + 9.0 / 16.0 * (unlimited[k] - q1[k]))) <= tol);
+  }
+}
+
+// mean_stress_gradient: row j is the mean of the rows of j's stress neighbours.
+template <class Space>
+void mean_of_stress_gradients() {
+  using Geometry = Axisymmetric2D;
+  constexpr int ng = Geometry::gradient_components;
+  const int ns = 4;
+  std::vector<double> rows(ns * ng);
+  for (int i = 0; i < ns; ++i)
+    for (int k = 0; k < ng; ++k) rows[i * ng + k] = (i + 1) * (k - 2.5);
+  const auto L_s = to_device_2d<Space>(rows, ns, ng, "hullpoint::test::L_s");
+  const std::vector<std::vector<int>> vel_to_stress = {{0, 1}, {3}, {}, {0, 1, 2, 3}};
+  Kokkos::View<double**, Kokkos::LayoutLeft, typename Space::memory_space> L_v("hullpoint::test::L_v", 4, ng);
+  hullpoint::mean_stress_gradient<Geometry>(Space(), device_list<Space>(vel_to_stress), L_s, L_v);
+  const auto h = to_host(L_v);
+  const double factor[4] = {1.5, 4.0, 0.0, 2.5};  // mean of (i + 1) over the neighbours
+  for (int j = 0; j < 4; ++j)
+    for (int k = 0; k < ng; ++k) CHECK(h(j, k) == factor[j] * (k - 2.5));
+}
+
 }  // namespace hullpoint::test::viscosity
 
 using namespace hullpoint::test::viscosity;
@@ -690,4 +779,42 @@ TEMPLATE_LIST_TEST_CASE("tensor viscosity rejects bad arguments with a message n
   REQUIRE_THROWS_WITH(hullpoint::viscous_dissipation<Planar2D>(Space(), l, q, out), Catch::Contains("L is (4, 3)"));
   View2 q5("hullpoint::test::Q", ps.ns(), 5);
   REQUIRE_THROWS_WITH(hullpoint::viscous_dissipation<Planar2D>(Space(), q5, l, out), Catch::Contains("5 columns"));
+}
+
+TEMPLATE_LIST_TEST_CASE("the Q2 limiter removes Q2 in smooth compression and keeps it at a gradient's edge",
+                        "[kernels][viscosity]", Backends) {
+  SECTION("planar") { limiter_uniform_compression<Planar2D, TestType>(); }
+  SECTION("rz") { limiter_uniform_compression<Axisymmetric2D, TestType>(); }
+  SECTION("3d") { limiter_uniform_compression<Cartesian3D, TestType>(); }
+  SECTION("velocity-point gradients") { mean_of_stress_gradients<TestType>(); }
+}
+
+TEMPLATE_LIST_TEST_CASE("the Q2 limiter asks for its gradients and the (V2) form by name", "[kernels][viscosity]",
+                        Backends) {
+  using Space = TestType;
+  using Mem = typename Space::memory_space;
+  PointSet ps = staggered_lattice(2, 2, 0.1, {0.0, 0.0, 0.0});
+  DeviceSet<Space> d(ps);
+  using View2 = Kokkos::View<double**, Kokkos::LayoutLeft, Mem>;
+  View2 q("hullpoint::test::Q", ps.ns(), 3);
+  ViscosityParams p;
+  p.q2_limiter = true;
+  REQUIRE_THROWS_WITH(hullpoint::tensor_viscosity<Planar2D>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, q),
+                      Catch::Contains("q2_limiter needs the stress- and velocity-point gradients"));
+  const int ng = Planar2D::gradient_components;
+  const hullpoint::Q2LimiterGradients<Mem> wrong{View2("hullpoint::test::L_s", ps.ns(), ng + 1),
+                                                 View2("hullpoint::test::L_v", ps.nv(), ng)};
+  REQUIRE_THROWS_WITH(
+      hullpoint::tensor_viscosity<Planar2D>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, wrong, q),
+      Catch::Contains("Q2LimiterGradients::stress is"));
+  const hullpoint::Q2LimiterGradients<Mem> right{View2("hullpoint::test::L_s", ps.ns(), ng),
+                                                 View2("hullpoint::test::L_v", ps.nv(), ng)};
+  p.q2 = Q2Form::continuous;
+  REQUIRE_THROWS_WITH(
+      hullpoint::tensor_viscosity<Planar2D>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, right, q),
+      Catch::Contains("q2_limiter needs Q2Form::normalized"));
+  p.q2 = Q2Form::normalized;
+  hullpoint::tensor_viscosity<Planar2D>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, right, q);
+  p.q2_limiter = false;  // without the limiter the gradients are not read
+  hullpoint::tensor_viscosity<Planar2D>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, wrong, q);
 }

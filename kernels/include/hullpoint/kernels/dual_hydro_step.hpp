@@ -166,7 +166,8 @@ class DualHydroStepper {
     }
     // 4.-5. viscosity and the acting stress
     const auto c_q = solid_ ? c_bulk_ : c;
-    tensor_viscosity<Geometry>(space_, s.x, u_s_, rho, c_q, mx, mu, s2v, params_.viscosity, Q_);
+    tensor_viscosity<Geometry>(space_, s.x, u_s_, rho, c_q, mx, mu, s2v, params_.viscosity,
+                               limiter_gradients(y), Q_);
     detail::require_finite_rows(space_, Q_, at, "stress point", "viscosity Q");
     detail::require_finite(space_, s.p, at, "stress point", "pressure");
     detail::require_finite(space_, s.c, at, "stress point", "sound speed");
@@ -239,6 +240,21 @@ class DualHydroStepper {
 
   // The members below are public only because nvcc does not allow extended
   // lambdas in private member functions; they are not part of the API.
+
+  // The gradients at both ends of the viscosity's pairs when the Q2 limiter
+  // is on (L_ of this evaluation, the velocity points' mean of it, mirrored
+  // onto the augmented set); empty Views otherwise.
+  Q2LimiterGradients<Mem> limiter_gradients(const State& y) {
+    if (!params_.viscosity.q2_limiter) return {};
+    const int ng = Geometry::gradient_components, n_aug = static_cast<int>(mirrors_.x.extent(0));
+    if (L_v_.extent(0) != y.velocity.x.extent(0))
+      L_v_ = TensorView<Mem>("hullpoint::dual_hydro::L_v", y.velocity.size(), ng);
+    if (static_cast<int>(L_v_mirrored_.extent(0)) != n_aug)
+      L_v_mirrored_ = TensorView<Mem>("hullpoint::dual_hydro::L_v_mirrored", n_aug, ng);
+    mean_stress_gradient<Geometry>(space_, y.vel_to_stress, L_, L_v_);
+    detail::mirror_tensor_field<D>(space_, mirrors_, L_v_, L_v_mirrored_);
+    return {L_, L_v_mirrored_};
+  }
 
   // p, c (longitudinal for solids) of the stress points from their rho, e;
   // for solids also the bulk c, for the viscosity.
@@ -377,6 +393,7 @@ class DualHydroStepper {
   VectorView<Mem> u_s_, div_;
   detail::HourglassWork<Mem> hg_;
   TensorView<Mem> L_, Q_, sigma_, rho_v_;
+  TensorView<Mem> L_v_, L_v_mirrored_;  // the Q2 limiter's velocity-point gradients
   Kokkos::View<std::uint32_t*, Mem> status_s_, status_v_;
   DualRates<D, Mem> r0_, r1_;
   StressPoints<D, Mem> y0_;

@@ -39,22 +39,34 @@ namespace hullpoint {
 // Packed symmetric Q, (n_s, Geometry::stress_components) in the Voigt order
 // of geometry.hpp: xx, yy, xy | rr, zz, rz, tt | xx, yy, zz, yz, xz, xy.
 // Throws hullpoint::Error for params.q1 == Q1Form::literal, which is not
-// symmetric: use tensor_viscosity_full for it.
+// symmetric: use tensor_viscosity_full for it. With params.q2_limiter, pass
+// the gradients at both ends of the pairs (Q2LimiterGradients overload).
 template <class Geometry, class ExecSpace, class SX, class SU, class Rho, class C, class VX, class VU, class Mem,
           class QOut>
 void tensor_viscosity(const ExecSpace& space, const SX& stress_x, const SU& stress_u, const Rho& rho,
                       const C& sound_speed, const VX& vel_x, const VU& vel_u, const NeighborList<Mem>& stress_to_vel,
-                      const ViscosityParams& params, const QOut& Q) {
+                      const ViscosityParams& params, const Q2LimiterGradients<Mem>& gradients, const QOut& Q) {
   ScopedRegion region("hullpoint::tensor_viscosity");
   const std::string what = "tensor_viscosity";
   detail::check_tensor_viscosity_args<Geometry, ExecSpace>(stress_x, stress_u, rho, sound_speed, vel_x, vel_u,
                                                           stress_to_vel, params, Q, Geometry::stress_components,
                                                           what);
+  detail::check_q2_limiter_args<Geometry>(gradients, stress_x.extent(0), vel_x.extent(0), params, what);
   if (params.q1 == Q1Form::literal)
     throw Error(what + ": Q1Form::literal is not symmetric and has no packed form; call tensor_viscosity_full");
-  detail::dispatch_tensor_viscosity<Geometry, false>(params.q2, params.q1, space, stress_x, stress_u, rho,
-                                                     sound_speed, vel_x, vel_u, stress_to_vel,
-                                                     detail::ViscosityCoefficients::from(params), Q);
+  detail::dispatch_tensor_viscosity<Geometry, false>(
+      params.q2, params.q1, space, stress_x, stress_u, rho, sound_speed, vel_x, vel_u, stress_to_vel,
+      detail::ViscosityCoefficients::from(params),
+      detail::Q2Limiter<Geometry::dim, Mem>{gradients.stress, gradients.velocity}, Q);
+}
+
+template <class Geometry, class ExecSpace, class SX, class SU, class Rho, class C, class VX, class VU, class Mem,
+          class QOut>
+void tensor_viscosity(const ExecSpace& space, const SX& stress_x, const SU& stress_u, const Rho& rho,
+                      const C& sound_speed, const VX& vel_x, const VU& vel_u, const NeighborList<Mem>& stress_to_vel,
+                      const ViscosityParams& params, const QOut& Q) {
+  tensor_viscosity<Geometry>(space, stress_x, stress_u, rho, sound_speed, vel_x, vel_u, stress_to_vel, params,
+                             Q2LimiterGradients<Mem>{}, Q);
 }
 
 // Full Q, (n_s, Geometry::gradient_components): Q_ab at a * dim + b (the
@@ -64,14 +76,52 @@ template <class Geometry, class ExecSpace, class SX, class SU, class Rho, class 
           class QOut>
 void tensor_viscosity_full(const ExecSpace& space, const SX& stress_x, const SU& stress_u, const Rho& rho,
                            const C& sound_speed, const VX& vel_x, const VU& vel_u,
-                           const NeighborList<Mem>& stress_to_vel, const ViscosityParams& params, const QOut& Q) {
+                           const NeighborList<Mem>& stress_to_vel, const ViscosityParams& params,
+                           const Q2LimiterGradients<Mem>& gradients, const QOut& Q) {
   ScopedRegion region("hullpoint::tensor_viscosity_full");
+  const std::string what = "tensor_viscosity_full";
   detail::check_tensor_viscosity_args<Geometry, ExecSpace>(stress_x, stress_u, rho, sound_speed, vel_x, vel_u,
                                                           stress_to_vel, params, Q, Geometry::gradient_components,
-                                                          "tensor_viscosity_full");
-  detail::dispatch_tensor_viscosity<Geometry, true>(params.q2, params.q1, space, stress_x, stress_u, rho,
-                                                    sound_speed, vel_x, vel_u, stress_to_vel,
-                                                    detail::ViscosityCoefficients::from(params), Q);
+                                                          what);
+  detail::check_q2_limiter_args<Geometry>(gradients, stress_x.extent(0), vel_x.extent(0), params, what);
+  detail::dispatch_tensor_viscosity<Geometry, true>(
+      params.q2, params.q1, space, stress_x, stress_u, rho, sound_speed, vel_x, vel_u, stress_to_vel,
+      detail::ViscosityCoefficients::from(params),
+      detail::Q2Limiter<Geometry::dim, Mem>{gradients.stress, gradients.velocity}, Q);
+}
+
+template <class Geometry, class ExecSpace, class SX, class SU, class Rho, class C, class VX, class VU, class Mem,
+          class QOut>
+void tensor_viscosity_full(const ExecSpace& space, const SX& stress_x, const SU& stress_u, const Rho& rho,
+                           const C& sound_speed, const VX& vel_x, const VU& vel_u,
+                           const NeighborList<Mem>& stress_to_vel, const ViscosityParams& params, const QOut& Q) {
+  tensor_viscosity_full<Geometry>(space, stress_x, stress_u, rho, sound_speed, vel_x, vel_u, stress_to_vel, params,
+                                  Q2LimiterGradients<Mem>{}, Q);
+}
+
+// Velocity-point gradients for the limiter: row j of L_v is the mean of L_s
+// over the stress neighbours of velocity point j (vel_to_stress), 0 for a
+// point without any. Both (n, Geometry::gradient_components).
+template <class Geometry, class ExecSpace, class Mem, class LS, class LV>
+void mean_stress_gradient(const ExecSpace& space, const NeighborList<Mem>& vel_to_stress, const LS& L_s,
+                          const LV& L_v) {
+  ScopedRegion region("hullpoint::mean_stress_gradient");
+  const std::string what = "mean_stress_gradient";
+  const auto nc = static_cast<std::size_t>(Geometry::gradient_components);
+  detail::require_extents(L_s, L_s.extent(0), nc, what, "L_s");
+  detail::require_extents(L_v, static_cast<std::size_t>(vel_to_stress.size()), nc, what, "L_v");
+  const int ncomp = Geometry::gradient_components;
+  Kokkos::parallel_for(
+      "hullpoint::mean_stress_gradient", Kokkos::RangePolicy<ExecSpace>(space, 0, vel_to_stress.size()),
+      KOKKOS_LAMBDA(int j) {
+        const int begin = vel_to_stress.offsets(j), end = vel_to_stress.offsets(j + 1);
+        const double inv_n = end > begin ? 1.0 / (end - begin) : 0.0;
+        for (int k = 0; k < ncomp; ++k) {
+          double sum = 0.0;
+          for (int p = begin; p < end; ++p) sum += L_s(vel_to_stress.indices(p), k);
+          L_v(j, k) = sum * inv_n;
+        }
+      });
 }
 
 }  // namespace hullpoint

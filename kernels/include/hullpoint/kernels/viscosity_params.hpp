@@ -57,6 +57,22 @@ struct ViscosityParams {
   // of (M13), a force toward the axis that grows like 1 / r. With either
   // hoop term on, a point on the axis takes Q_tt = Q_rr. Off by default.
   bool hoop_q2 = false;
+  // Smoothness limiter on Q2 (METHOD 5.4: Q should vanish under self-similar
+  // compression, which (V2) does not; Caramana, Shashkov and Whalen). The
+  // whole Q2 (and the rz hoop Q2) is scaled by (1 - phi)^2, phi the (V2)-
+  // weighted mean over the approaching pairs of
+  //   phi_ij = r^2,  r = min(g_i / g_j, g_j / g_i)  when g_i g_j > 0, else 0,
+  //   g = x_ij . L x_ij  (in-plane) with L_i of the stress point and L_j of
+  //   the velocity point (the mean over its stress neighbours):
+  // where both ends see the same gradient along the pairs (smooth flow, the
+  // cold gas ahead of a shock) Q2 fades; across a shock's edge, where one end
+  // sees no compression, it stays whole. One factor per point keeps the
+  // (V2) tensor's shape (scaling each pair apart let a refined Noh run grow
+  // a checkerboard); the square, rather than van Leer's 2r / (1 + r), keeps
+  // Q2 inside a shock smeared over a few points. Q1 is not limited. Needs
+  // Q2Form::normalized and the gradients (tensor_viscosity's
+  // Q2LimiterGradients overload). Off by default.
+  bool q2_limiter = false;
 };
 
 // What viscous_time_step returns when no stress point constrains the step

@@ -131,4 +131,25 @@ void update_symmetry_mirrors(const ExecSpace& space, SymmetryMirrors<Mem>& m, co
       });
 }
 
+// A velocity-point tensor field (n_v, ncomp; L layout, a * Dim + b) on the
+// augmented set (n_v + n_m, ncomp): a reflection of the axes g maps T_ab to
+// s_a s_b T_ab; the rz hoop entry (index Dim * Dim) is unchanged.
+template <int Dim, class ExecSpace, class Mem, class TV, class TA>
+void mirror_tensor_field(const ExecSpace& space, const SymmetryMirrors<Mem>& m, const TV& real,
+                         const TA& augmented) {
+  const auto source = m.source, axes = m.axes;
+  const int n_v = m.n_v, ncomp = static_cast<int>(real.extent(1));
+  Kokkos::parallel_for(
+      "hullpoint::dual_hydro::mirrors::tensor", Kokkos::RangePolicy<ExecSpace>(space, 0, n_v + m.n_m),
+      KOKKOS_LAMBDA(int p) {
+        const int j = p < n_v ? p : source(p - n_v);
+        const int g = p < n_v ? 0 : axes(p - n_v);
+        for (int k = 0; k < ncomp; ++k) {
+          const int a = k / Dim, b = k % Dim;
+          const bool flip = k < Dim * Dim && (((g >> a) ^ (g >> b)) & 1);
+          augmented(p, k) = flip ? -real(j, k) : real(j, k);
+        }
+      });
+}
+
 }  // namespace hullpoint::detail

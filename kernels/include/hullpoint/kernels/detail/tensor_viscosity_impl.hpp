@@ -8,6 +8,7 @@
 #include <hullpoint/core/neighbor_list.hpp>
 #include <hullpoint/core/sym_tensor.hpp>
 #include <hullpoint/core/vec.hpp>
+#include <hullpoint/kernels/detail/q2_limiter.hpp>
 #include <hullpoint/kernels/viscosity_params.hpp>
 
 #include <type_traits>
@@ -22,11 +23,12 @@ struct ViscosityCoefficients {
   double floor4;       // eps_u^4
   bool hoop_q1;
   bool hoop_q2;
+  bool q2_limiter;
 
   static ViscosityCoefficients from(const ViscosityParams& p) {
     const double f2 = p.velocity_floor * p.velocity_floor;
-    return ViscosityCoefficients{p.a1,    p.a2,     p.switch_tolerance * p.switch_tolerance, f2 * f2,
-                                 p.hoop_q1, p.hoop_q2};
+    return ViscosityCoefficients{p.a1,      p.a2,      p.switch_tolerance * p.switch_tolerance, f2 * f2,
+                                 p.hoop_q1, p.hoop_q2, p.q2_limiter};
   }
 };
 
@@ -54,6 +56,7 @@ struct ViscosityEvaluator {
   VU vu;
   NeighborList<Mem> nl;
   ViscosityCoefficients k;
+  Q2Limiter<Geometry::dim, Mem> limiter;
 
   KOKKOS_INLINE_FUNCTION PointViscosity<D> operator()(int i) const {
     Vec<D> xs, us;
@@ -66,6 +69,7 @@ struct ViscosityEvaluator {
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) s2[a][b] = m1[a][b] = 0.0;
     double w_sum = 0.0;   // (V2) denominator
+    double phi_sum = 0.0;  // sum w phi, the limiter's (V2)-weighted mean numerator
     double u4_sum = 0.0;  // Variant B denominator
     double r_sum = 0.0;   // tr G, for the hoop length scale
     double xx_sum = 0.0;  // sum |x|^2 over the n_dir neighbours with a direction
@@ -115,6 +119,7 @@ struct ViscosityEvaluator {
           w = t * t;
         }
         w_sum += w;
+        if (k.q2_limiter) phi_sum += w * limiter.phi(i, j, x);  // (V2) only, checked on the host
         for (int a = 0; a < D; ++a)
           for (int b = a; b < D; ++b) s2[a][b] += w * u[a] * u[b];
       }
@@ -132,6 +137,13 @@ struct ViscosityEvaluator {
     } else {
       scale2 = k.a2 * rho_i;
     }
+    // The limiter scales the whole Q2, keeping the (V2) tensor's shape.
+    double keep2 = 1.0;
+    if (k.q2_limiter && w_sum > 1e-290) {
+      const double keep = 1.0 - phi_sum / w_sum;
+      keep2 = keep * keep;
+    }
+    scale2 *= keep2;
     const double scale1 = -k.a1 * rho_i * c(i);
 
     PointViscosity<D> out;
@@ -149,7 +161,8 @@ struct ViscosityEvaluator {
         if (k.hoop_q1) out.q_tt += scale1 * (r_sum / D) * d_tt;
         // Q2_tt = a2 rho h^2 D_tt^2 in hoop compression, h^2 = mean |x|^2 / 2:
         // under uniform compression it equals the in-plane diagonal of (V2).
-        if (k.hoop_q2 && d_tt < 0.0 && n_dir > 0) out.q_tt += k.a2 * rho_i * (xx_sum / (D * n_dir)) * d_tt * d_tt;
+        if (k.hoop_q2 && d_tt < 0.0 && n_dir > 0)
+          out.q_tt += keep2 * k.a2 * rho_i * (xx_sum / (D * n_dir)) * d_tt * d_tt;
       } else {
         out.q_tt = out.q(0, 0);  // on the axis the hoop and radial directions are alike
       }
@@ -193,9 +206,10 @@ template <class Geometry, Q2Form F2, Q1Form F1, bool Full, class ExecSpace, clas
           class VX, class VU, class Mem, class QOut>
 void launch_tensor_viscosity(const ExecSpace& space, const SX& sx, const SU& su, const Rho& rho, const C& c,
                              const VX& vx, const VU& vu, const NeighborList<Mem>& nl,
-                             const ViscosityCoefficients& k, const QOut& q) {
+                             const ViscosityCoefficients& k, const Q2Limiter<Geometry::dim, Mem>& limiter,
+                             const QOut& q) {
   using Evaluator = ViscosityEvaluator<Geometry, F2, F1, SX, SU, Rho, C, VX, VU, Mem>;
-  const Evaluator eval{sx, su, rho, c, vx, vu, nl, k};
+  const Evaluator eval{sx, su, rho, c, vx, vu, nl, k, limiter};
   const Kokkos::RangePolicy<ExecSpace> policy(space, 0, static_cast<int>(sx.extent(0)));
   if constexpr (Full) {
     Kokkos::parallel_for("hullpoint::tensor_viscosity_full", policy,
