@@ -246,10 +246,10 @@ class DualHydroStepper {
   // onto the augmented set); empty Views otherwise.
   Q2LimiterGradients<Mem> limiter_gradients(const State& y) {
     if (!params_.viscosity.q2_limiter) return {};
-    const int ng = Geometry::gradient_components, n_aug = static_cast<int>(mirrors_.x.extent(0));
-    if (L_v_.extent(0) != y.velocity.x.extent(0))
-      L_v_ = TensorView<Mem>("hullpoint::dual_hydro::L_v", y.velocity.size(), ng);
-    if (static_cast<int>(L_v_mirrored_.extent(0)) != n_aug)
+    const int ng = Geometry::gradient_components;
+    const std::size_t n_v = y.velocity.size(), n_aug = mirrors_.x.extent(0);
+    if (L_v_.extent(0) != n_v) L_v_ = TensorView<Mem>("hullpoint::dual_hydro::L_v", n_v, ng);
+    if (L_v_mirrored_.extent(0) != n_aug)
       L_v_mirrored_ = TensorView<Mem>("hullpoint::dual_hydro::L_v_mirrored", n_aug, ng);
     mean_stress_gradient<Geometry>(space_, y.vel_to_stress, L_, L_v_);
     detail::mirror_tensor_field<D>(space_, mirrors_, L_v_, L_v_mirrored_);

@@ -36,6 +36,28 @@
 
 namespace hullpoint {
 
+namespace detail {
+
+// Both entry points: the argument checks, then the launch of the chosen forms.
+template <class Geometry, bool Full, class ExecSpace, class SX, class SU, class Rho, class C, class VX, class VU,
+          class Mem, class QOut>
+void checked_tensor_viscosity(const std::string& what, const ExecSpace& space, const SX& stress_x,
+                              const SU& stress_u, const Rho& rho, const C& sound_speed, const VX& vel_x,
+                              const VU& vel_u, const NeighborList<Mem>& stress_to_vel, const ViscosityParams& params,
+                              const Q2LimiterGradients<Mem>& gradients, const QOut& Q) {
+  check_tensor_viscosity_args<Geometry, ExecSpace>(
+      stress_x, stress_u, rho, sound_speed, vel_x, vel_u, stress_to_vel, params, Q,
+      Full ? Geometry::gradient_components : Geometry::stress_components, what);
+  check_q2_limiter_args<Geometry>(gradients, stress_x.extent(0), vel_x.extent(0), params, what);
+  if (!Full && params.q1 == Q1Form::literal)
+    throw Error(what + ": Q1Form::literal is not symmetric and has no packed form; call tensor_viscosity_full");
+  dispatch_tensor_viscosity<Geometry, Full>(params.q2, params.q1, space, stress_x, stress_u, rho, sound_speed, vel_x,
+                                            vel_u, stress_to_vel, ViscosityCoefficients::from(params),
+                                            Q2Limiter<Geometry::dim, Mem>{gradients}, Q);
+}
+
+}  // namespace detail
+
 // Packed symmetric Q, (n_s, Geometry::stress_components) in the Voigt order
 // of geometry.hpp: xx, yy, xy | rr, zz, rz, tt | xx, yy, zz, yz, xz, xy.
 // Throws hullpoint::Error for params.q1 == Q1Form::literal, which is not
@@ -47,17 +69,8 @@ void tensor_viscosity(const ExecSpace& space, const SX& stress_x, const SU& stre
                       const C& sound_speed, const VX& vel_x, const VU& vel_u, const NeighborList<Mem>& stress_to_vel,
                       const ViscosityParams& params, const Q2LimiterGradients<Mem>& gradients, const QOut& Q) {
   ScopedRegion region("hullpoint::tensor_viscosity");
-  const std::string what = "tensor_viscosity";
-  detail::check_tensor_viscosity_args<Geometry, ExecSpace>(stress_x, stress_u, rho, sound_speed, vel_x, vel_u,
-                                                          stress_to_vel, params, Q, Geometry::stress_components,
-                                                          what);
-  detail::check_q2_limiter_args<Geometry>(gradients, stress_x.extent(0), vel_x.extent(0), params, what);
-  if (params.q1 == Q1Form::literal)
-    throw Error(what + ": Q1Form::literal is not symmetric and has no packed form; call tensor_viscosity_full");
-  detail::dispatch_tensor_viscosity<Geometry, false>(
-      params.q2, params.q1, space, stress_x, stress_u, rho, sound_speed, vel_x, vel_u, stress_to_vel,
-      detail::ViscosityCoefficients::from(params),
-      detail::Q2Limiter<Geometry::dim, Mem>{gradients.stress, gradients.velocity}, Q);
+  detail::checked_tensor_viscosity<Geometry, false>("tensor_viscosity", space, stress_x, stress_u, rho, sound_speed,
+                                                    vel_x, vel_u, stress_to_vel, params, gradients, Q);
 }
 
 template <class Geometry, class ExecSpace, class SX, class SU, class Rho, class C, class VX, class VU, class Mem,
@@ -79,15 +92,8 @@ void tensor_viscosity_full(const ExecSpace& space, const SX& stress_x, const SU&
                            const NeighborList<Mem>& stress_to_vel, const ViscosityParams& params,
                            const Q2LimiterGradients<Mem>& gradients, const QOut& Q) {
   ScopedRegion region("hullpoint::tensor_viscosity_full");
-  const std::string what = "tensor_viscosity_full";
-  detail::check_tensor_viscosity_args<Geometry, ExecSpace>(stress_x, stress_u, rho, sound_speed, vel_x, vel_u,
-                                                          stress_to_vel, params, Q, Geometry::gradient_components,
-                                                          what);
-  detail::check_q2_limiter_args<Geometry>(gradients, stress_x.extent(0), vel_x.extent(0), params, what);
-  detail::dispatch_tensor_viscosity<Geometry, true>(
-      params.q2, params.q1, space, stress_x, stress_u, rho, sound_speed, vel_x, vel_u, stress_to_vel,
-      detail::ViscosityCoefficients::from(params),
-      detail::Q2Limiter<Geometry::dim, Mem>{gradients.stress, gradients.velocity}, Q);
+  detail::checked_tensor_viscosity<Geometry, true>("tensor_viscosity_full", space, stress_x, stress_u, rho,
+                                                   sound_speed, vel_x, vel_u, stress_to_vel, params, gradients, Q);
 }
 
 template <class Geometry, class ExecSpace, class SX, class SU, class Rho, class C, class VX, class VU, class Mem,
@@ -107,10 +113,9 @@ void mean_stress_gradient(const ExecSpace& space, const NeighborList<Mem>& vel_t
                           const LV& L_v) {
   ScopedRegion region("hullpoint::mean_stress_gradient");
   const std::string what = "mean_stress_gradient";
-  const auto nc = static_cast<std::size_t>(Geometry::gradient_components);
-  detail::require_extents(L_s, L_s.extent(0), nc, what, "L_s");
-  detail::require_extents(L_v, static_cast<std::size_t>(vel_to_stress.size()), nc, what, "L_v");
   const int ncomp = Geometry::gradient_components;
+  detail::require_extents(L_s, L_s.extent(0), ncomp, what, "L_s");
+  detail::require_extents(L_v, static_cast<std::size_t>(vel_to_stress.size()), ncomp, what, "L_v");
   Kokkos::parallel_for(
       "hullpoint::mean_stress_gradient", Kokkos::RangePolicy<ExecSpace>(space, 0, vel_to_stress.size()),
       KOKKOS_LAMBDA(int j) {

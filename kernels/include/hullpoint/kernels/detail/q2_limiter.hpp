@@ -4,6 +4,7 @@
 // smooth (linear) flow explains, from the velocity gradients at both ends.
 
 #include <hullpoint/core/kokkos_compat.hpp>
+#include <hullpoint/core/mat.hpp>
 #include <hullpoint/core/vec.hpp>
 #include <hullpoint/core/views.hpp>
 
@@ -25,22 +26,25 @@ namespace hullpoint::detail {
 
 template <int D, class Mem>
 struct Q2Limiter {
-  TensorView<Mem> stress, velocity;  // empty when the limiter is off
+  Q2LimiterGradients<Mem> gradients;  // empty Views when the limiter is off
 
-  // x . L x over the in-plane / 3-D block of row i.
-  KOKKOS_INLINE_FUNCTION static double along(const TensorView<Mem>& L, int i, const Vec<D>& x) {
-    double g = 0.0;
+  // The in-plane / 3-D block of row i.
+  KOKKOS_INLINE_FUNCTION static Mat<D> block(const TensorView<Mem>& L, int i) {
+    Mat<D> m;
     for (int a = 0; a < D; ++a)
-      for (int b = 0; b < D; ++b) g += x[a] * L(i, a * D + b) * x[b];
-    return g;
+      for (int b = 0; b < D; ++b) m(a, b) = L(i, a * D + b);
+    return m;
   }
 
-  // phi = r^2 with r = min(g_i / g_j, g_j / g_i) where both ends see the
-  // same sign along x, else 0 (also when either sees nothing).
-  KOKKOS_INLINE_FUNCTION double phi(int i, int j, const Vec<D>& x) const {
-    const double gi = along(stress, i, x), gj = along(velocity, j, x);
-    if (!((gi > 0.0 && gj > 0.0) || (gi < 0.0 && gj < 0.0))) return 0.0;
-    const double r = math::min(gi / gj, gj / gi);
+  KOKKOS_INLINE_FUNCTION Mat<D> stress_gradient(int i) const { return block(gradients.stress, i); }
+
+  // phi = r^2 with r = min(g_s / g_v, g_v / g_s), g = x . L x, where both
+  // ends see the same sign along x, else 0 (also when either sees nothing).
+  // L_s: stress_gradient(i), read once per stress point.
+  KOKKOS_INLINE_FUNCTION double phi(const Mat<D>& L_s, int j, const Vec<D>& x) const {
+    const double gs = dot(x, L_s * x), gv = dot(x, block(gradients.velocity, j) * x);
+    if (!((gs > 0.0 && gv > 0.0) || (gs < 0.0 && gv < 0.0))) return 0.0;
+    const double r = math::min(gs / gv, gv / gs);
     return r * r;
   }
 };

@@ -70,6 +70,7 @@ struct ViscosityEvaluator {
       for (int b = 0; b < D; ++b) s2[a][b] = m1[a][b] = 0.0;
     double w_sum = 0.0;   // (V2) denominator
     double phi_sum = 0.0;  // sum w phi, the limiter's (V2)-weighted mean numerator
+    const Mat<D> L_s = k.q2_limiter ? limiter.stress_gradient(i) : Mat<D>::zero();
     double u4_sum = 0.0;  // Variant B denominator
     double r_sum = 0.0;   // tr G, for the hoop length scale
     double xx_sum = 0.0;  // sum |x|^2 over the n_dir neighbours with a direction
@@ -119,7 +120,7 @@ struct ViscosityEvaluator {
           w = t * t;
         }
         w_sum += w;
-        if (k.q2_limiter) phi_sum += w * limiter.phi(i, j, x);  // (V2) only, checked on the host
+        if (k.q2_limiter) phi_sum += w * limiter.phi(L_s, j, x);  // (V2) only, checked on the host
         for (int a = 0; a < D; ++a)
           for (int b = a; b < D; ++b) s2[a][b] += w * u[a] * u[b];
       }
