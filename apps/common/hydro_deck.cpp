@@ -5,7 +5,7 @@ namespace hullpoint::app {
 const std::vector<std::string>& hydro_deck_keys() {
   static const std::vector<std::string> keys = {
       "viscosity.a1",      "viscosity.a2",      "viscosity.q1_form",
-      "viscosity.q2_form", "viscosity.hoop_q1", "viscosity.hoop_q2", "viscosity.q2_limiter",
+      "viscosity.q2_form", "viscosity.hoop_q1", "viscosity.hoop_q2", "viscosity.q2_limiter", "viscosity.q1_limiter",
       "stabilization.hourglass_linear",         "stabilization.hourglass_quadratic",
       "neighbors.blend",   "neighbors.initial_radius", "neighbors.free_surface_affine",
       "time.cfl",          "time.growth_cap"};
@@ -35,6 +35,7 @@ HydroDeck read_hydro_deck(const io::Deck& deck, const HydroDeck& defaults) {
   h.q2_limiter = deck.boolean("viscosity.q2_limiter", defaults.q2_limiter);
   if (h.q2_limiter && h.q2_form != "normalized")
     deck.fail("viscosity.q2_limiter", "works on the (V2) form only: set q2_form = \"normalized\" or leave it out");
+  h.q1_limiter = deck.boolean("viscosity.q1_limiter", defaults.q1_limiter);
   h.hourglass_linear = io::require_nonnegative(deck, "stabilization.hourglass_linear", defaults.hourglass_linear);
   h.hourglass_quadratic =
       io::require_nonnegative(deck, "stabilization.hourglass_quadratic", defaults.hourglass_quadratic);
@@ -60,6 +61,7 @@ DualHydroParams hydro_params(const HydroDeck& h, std::uint32_t symmetry_planes) 
   p.viscosity.hoop_q1 = h.hoop_q1;
   p.viscosity.hoop_q2 = h.hoop_q2;
   p.viscosity.q2_limiter = h.q2_limiter;
+  p.viscosity.q1_limiter = h.q1_limiter;
   p.hourglass.linear = h.hourglass_linear;
   p.hourglass.quadratic = h.hourglass_quadratic;
   p.hull.blend = h.blend;

@@ -9,6 +9,7 @@
 //                hoop_q1, hoop_q2 = true | false (rz hoop viscosity, METHOD 5.7)   optional (true)
 //                q2_limiter = true | false (ViscosityParams::q2_limiter; needs
 //                  q2_form "normalized")                        optional (false)
+//                q1_limiter = true | false (ViscosityParams::q1_limiter)   optional (false)
 //   [stabilization] hourglass_linear >= 0, hourglass_quadratic >= 0   optional (1, 0; 0, 0: off)
 //   [neighbors]  blend in [0, 1]                                 optional (0.75)
 //                initial_radius >= 1 (in spacings): the first step's
@@ -45,6 +46,7 @@ struct HydroDeck {
   bool hoop_q1 = true;
   bool hoop_q2 = true;
   bool q2_limiter = false;  // ViscosityParams::q2_limiter
+  bool q1_limiter = false;  // ViscosityParams::q1_limiter
   double hourglass_linear = 1.0;  // HourglassParams
   double hourglass_quadratic = 0.0;
   double blend = 0.75;

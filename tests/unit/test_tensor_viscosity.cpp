@@ -614,18 +614,47 @@ TensorView<typename Space::memory_space> gradient_rows(const std::vector<double>
   return to_device_2d<Space>(h, n, ng, "hullpoint::test::L");
 }
 
-// Packed Q with the limiter on, L_s at every stress and L_v at every velocity point.
+// Packed Q with L_s at every stress and L_v at every velocity point for the
+// limiters that p turns on.
 template <class Geometry, class Space>
-std::vector<double> compute_limited_q(const PointSet& ps, ViscosityParams p, const std::vector<double>& L_s,
-                                      const std::vector<double>& L_v) {
+std::vector<double> compute_gradient_limited_q(const PointSet& ps, const ViscosityParams& p,
+                                               const std::vector<double>& L_s, const std::vector<double>& L_v) {
   DeviceSet<Space> d(ps);
   const int nc = Geometry::stress_components;
   Kokkos::View<double**, Kokkos::LayoutLeft, typename Space::memory_space> q("hullpoint::test::Q", ps.ns(), nc);
-  p.q2_limiter = true;
   const hullpoint::Q2LimiterGradients<typename Space::memory_space> g{gradient_rows<Geometry, Space>(L_s, ps.ns()),
                                                                      gradient_rows<Geometry, Space>(L_v, ps.nv())};
   hullpoint::tensor_viscosity<Geometry>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, g, q);
   return host_rows(q);
+}
+
+// The same with the Q2 limiter on.
+template <class Geometry, class Space>
+std::vector<double> compute_limited_q(const PointSet& ps, ViscosityParams p, const std::vector<double>& L_s,
+                                      const std::vector<double>& L_v) {
+  p.q2_limiter = true;
+  return compute_gradient_limited_q<Geometry, Space>(ps, p, L_s, L_v);
+}
+
+// A limiter's three cases, against the unlimited Q and the part that the
+// limiter leaves alone (kept): phi = 1 leaves kept, phi = 0 the unlimited Q,
+// phi = 1/4 kept + 9/16 of the limited part.
+inline void check_limited(const std::vector<double>& unlimited, const std::vector<double>& kept,
+                          const std::vector<double>& smooth, const std::vector<double>& unsmooth,
+                          const std::vector<double>& steeper) {
+  double scale = 0.0, limited_size = 0.0;
+  for (std::size_t k = 0; k < unlimited.size(); ++k) {
+    scale = std::max(scale, std::abs(unlimited[k]));
+    limited_size = std::max(limited_size, std::abs(unlimited[k] - kept[k]));
+  }
+  const double tol = rel_tol * scale;
+  REQUIRE(limited_size > 1e6 * tol);  // the limited part is there to remove
+  for (std::size_t k = 0; k < unlimited.size(); ++k) {
+    INFO("entry " << k);
+    CHECK(std::abs(smooth[k] - kept[k]) <= tol);
+    CHECK(std::abs(unsmooth[k] - unlimited[k]) <= tol);
+    CHECK(std::abs(steeper[k] - (kept[k] + 9.0 / 16.0 * (unlimited[k] - kept[k]))) <= tol);
+  }
 }
 
 // Uniform compression u = -eps x on a jittered lattice, hoop terms on in rz:
@@ -650,19 +679,35 @@ void limiter_uniform_compression() {
   const auto smooth = compute_limited_q<Geometry, Space>(ps, p, L, L);
   const auto edge = compute_limited_q<Geometry, Space>(ps, p, L, scaled_identity(d, 0.0));
   const auto steeper = compute_limited_q<Geometry, Space>(ps, p, L, scaled_identity(d, -2.0 * eps));
-  double scale = 0.0, q2_size = 0.0;
-  for (std::size_t k = 0; k < unlimited.size(); ++k) {
-    scale = std::max(scale, std::abs(unlimited[k]));
-    q2_size = std::max(q2_size, std::abs(unlimited[k] - q1[k]));
-  }
-  const double tol = rel_tol * scale;
-  REQUIRE(q2_size > 1e6 * tol);  // the unlimited Q2 is there to remove
-  for (std::size_t k = 0; k < unlimited.size(); ++k) {
-    INFO("entry " << k);
-    CHECK(std::abs(smooth[k] - q1[k]) <= tol);
-    CHECK(std::abs(edge[k] - unlimited[k]) <= tol);
-    CHECK(std::abs(steeper[k] - (q1[k] + 9.0 / 16.0 * (unlimited[k] - q1[k]))) <= tol);
-  }
+  check_limited(unlimited, q1, smooth, edge, steeper);
+}
+
+// A linear flow u = L x with compression, shear and rotation on a jittered
+// lattice, hoop terms on in rz, Q1 limiter on: with the exact gradient at
+// both ends (phi = 1) Q is Q2 alone; with none at the velocity points
+// (phi = 0) the unlimited Q; with twice the gradient there (r = 1/2,
+// phi = 1/4 on every pair) Q1 and the hoop Q1 are 9/16 of the unlimited ones.
+template <class Geometry, class Space>
+void q1_limiter_linear_flow() {
+  constexpr int d = Geometry::dim;
+  const std::array<double, 3> origin = {Geometry::axisymmetric ? 0.5 : -0.3, 0.2, -0.1};
+  PointSet ps = staggered_lattice(d, d == 2 ? 5 : 3, 0.1, origin, 0.2, 11);
+  const std::vector<double> L = d == 2 ? std::vector<double>{-0.9, 0.4, -0.1, 0.3}
+                                       : std::vector<double>{-0.9, 0.4, 0.2, -0.1, 0.3, -0.5, 0.6, 0.1, -0.4};
+  std::vector<double> L2(L), zero(L.size(), 0.0);
+  for (double& v : L2) v *= 2.0;
+  affine_velocity(ps, L, {0.1, -0.2, 0.3});
+  ViscosityParams p = params(Q2Form::normalized, Q1Form::symmetrized);
+  p.hoop_q1 = p.hoop_q2 = Geometry::axisymmetric;
+  ViscosityParams second_order_only = p;
+  second_order_only.a1 = 0.0;
+  const auto unlimited = compute_q<Geometry, Space>(ps, p, false);
+  const auto q2 = compute_q<Geometry, Space>(ps, second_order_only, false);
+  p.q1_limiter = true;
+  const auto smooth = compute_gradient_limited_q<Geometry, Space>(ps, p, L, L);
+  const auto noisy = compute_gradient_limited_q<Geometry, Space>(ps, p, L, zero);
+  const auto steeper = compute_gradient_limited_q<Geometry, Space>(ps, p, L, L2);
+  check_limited(unlimited, q2, smooth, noisy, steeper);
 }
 
 // mean_stress_gradient: row j is the mean of the rows of j's stress neighbours.
@@ -789,8 +834,15 @@ TEMPLATE_LIST_TEST_CASE("the Q2 limiter removes Q2 in smooth compression and kee
   SECTION("velocity-point gradients") { mean_of_stress_gradients<TestType>(); }
 }
 
-TEMPLATE_LIST_TEST_CASE("the Q2 limiter asks for its gradients and the (V2) form by name", "[kernels][viscosity]",
-                        Backends) {
+TEMPLATE_LIST_TEST_CASE("the Q1 limiter removes Q1 from a smooth flow and keeps it where the gradients disagree",
+                        "[kernels][viscosity]", Backends) {
+  SECTION("planar") { q1_limiter_linear_flow<Planar2D, TestType>(); }
+  SECTION("rz") { q1_limiter_linear_flow<Axisymmetric2D, TestType>(); }
+  SECTION("3d") { q1_limiter_linear_flow<Cartesian3D, TestType>(); }
+}
+
+TEMPLATE_LIST_TEST_CASE("the limiters ask for their gradients and the Q2 limiter for the (V2) form by name",
+                        "[kernels][viscosity]", Backends) {
   using Space = TestType;
   using Mem = typename Space::memory_space;
   PointSet ps = staggered_lattice(2, 2, 0.1, {0.0, 0.0, 0.0});
@@ -817,4 +869,12 @@ TEMPLATE_LIST_TEST_CASE("the Q2 limiter asks for its gradients and the (V2) form
   hullpoint::tensor_viscosity<Planar2D>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, right, q);
   p.q2_limiter = false;  // without the limiter the gradients are not read
   hullpoint::tensor_viscosity<Planar2D>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, wrong, q);
+  p.q1_limiter = true;  // any Q2 form
+  p.q2 = Q2Form::continuous;
+  REQUIRE_THROWS_WITH(hullpoint::tensor_viscosity<Planar2D>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, q),
+                      Catch::Contains("q1_limiter needs the stress- and velocity-point gradients"));
+  REQUIRE_THROWS_WITH(
+      hullpoint::tensor_viscosity<Planar2D>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, wrong, q),
+      Catch::Contains("Q2LimiterGradients::stress is"));
+  hullpoint::tensor_viscosity<Planar2D>(Space(), d.sx, d.su, d.rho, d.c, d.vx, d.vu, d.list, p, right, q);
 }

@@ -241,11 +241,11 @@ class DualHydroStepper {
   // The members below are public only because nvcc does not allow extended
   // lambdas in private member functions; they are not part of the API.
 
-  // The gradients at both ends of the viscosity's pairs when the Q2 limiter
-  // is on (L_ of this evaluation, the velocity points' mean of it, mirrored
+  // The gradients at both ends of the viscosity's pairs when a limiter is
+  // on (L_ of this evaluation, the velocity points' mean of it, mirrored
   // onto the augmented set); empty Views otherwise.
   Q2LimiterGradients<Mem> limiter_gradients(const State& y) {
-    if (!params_.viscosity.q2_limiter) return {};
+    if (!params_.viscosity.q2_limiter && !params_.viscosity.q1_limiter) return {};
     const int ng = Geometry::gradient_components;
     const std::size_t n_v = y.velocity.size(), n_aug = mirrors_.x.extent(0);
     if (L_v_.extent(0) != n_v) L_v_ = TensorView<Mem>("hullpoint::dual_hydro::L_v", n_v, ng);
@@ -393,7 +393,7 @@ class DualHydroStepper {
   VectorView<Mem> u_s_, div_;
   detail::HourglassWork<Mem> hg_;
   TensorView<Mem> L_, Q_, sigma_, rho_v_;
-  TensorView<Mem> L_v_, L_v_mirrored_;  // the Q2 limiter's velocity-point gradients
+  TensorView<Mem> L_v_, L_v_mirrored_;  // the limiters' velocity-point gradients
   Kokkos::View<std::uint32_t*, Mem> status_s_, status_v_;
   DualRates<D, Mem> r0_, r1_;
   StressPoints<D, Mem> y0_;

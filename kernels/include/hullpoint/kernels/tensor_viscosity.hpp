@@ -48,7 +48,7 @@ void checked_tensor_viscosity(const std::string& what, const ExecSpace& space, c
   check_tensor_viscosity_args<Geometry, ExecSpace>(
       stress_x, stress_u, rho, sound_speed, vel_x, vel_u, stress_to_vel, params, Q,
       Full ? Geometry::gradient_components : Geometry::stress_components, what);
-  check_q2_limiter_args<Geometry>(gradients, stress_x.extent(0), vel_x.extent(0), params, what);
+  check_limiter_args<Geometry>(gradients, stress_x.extent(0), vel_x.extent(0), params, what);
   if (!Full && params.q1 == Q1Form::literal)
     throw Error(what + ": Q1Form::literal is not symmetric and has no packed form; call tensor_viscosity_full");
   dispatch_tensor_viscosity<Geometry, Full>(params.q2, params.q1, space, stress_x, stress_u, rho, sound_speed, vel_x,
@@ -61,8 +61,9 @@ void checked_tensor_viscosity(const std::string& what, const ExecSpace& space, c
 // Packed symmetric Q, (n_s, Geometry::stress_components) in the Voigt order
 // of geometry.hpp: xx, yy, xy | rr, zz, rz, tt | xx, yy, zz, yz, xz, xy.
 // Throws hullpoint::Error for params.q1 == Q1Form::literal, which is not
-// symmetric: use tensor_viscosity_full for it. With params.q2_limiter, pass
-// the gradients at both ends of the pairs (Q2LimiterGradients overload).
+// symmetric: use tensor_viscosity_full for it. With params.q2_limiter or
+// params.q1_limiter, pass the gradients at both ends of the pairs
+// (Q2LimiterGradients overload).
 template <class Geometry, class ExecSpace, class SX, class SU, class Rho, class C, class VX, class VU, class Mem,
           class QOut>
 void tensor_viscosity(const ExecSpace& space, const SX& stress_x, const SU& stress_u, const Rho& rho,

@@ -73,6 +73,20 @@ struct ViscosityParams {
   // Q2Form::normalized and the gradients (tensor_viscosity's
   // Q2LimiterGradients overload). Off by default.
   bool q2_limiter = false;
+  // Smoothness limiter on Q1, the first-order part meant for noise (METHOD
+  // 5.3): without it Q1 is a Landshoff viscosity a1 rho c g D on every
+  // smooth flow, which in a solid's plastic flow adds to the flow stress.
+  // The whole Q1 (and the rz hoop Q1) is scaled by (1 - phi)^2, phi the
+  // |u_ij|-weighted mean over all pairs of
+  //   phi_ij = r^2,  r = max(0, a . b) / max(|a|^2, |b|^2),
+  //   a = L_i x_ij, b = L_j x_ij  (in-plane, L as for q2_limiter):
+  // the relative velocity that each end's gradient predicts for the pair
+  // (vectors, so that shear along a pair counts too; r = 1 for equal ones).
+  // Smooth flow keeps little Q1; a sawtooth or checkerboard, where the
+  // neighbours' gradients disagree, keeps it whole. Noh needs Q1 whole
+  // (its rz deck fails with this on); the Taylor rz deck turns it on. Needs
+  // the gradients (the Q2LimiterGradients overload). Off by default.
+  bool q1_limiter = false;
 };
 
 // What viscous_time_step returns when no stress point constrains the step

@@ -1,7 +1,8 @@
 #pragma once
-// The Q2 smoothness limiter of ViscosityParams::q2_limiter: the fraction
-// phi of one stress point -> velocity point pair's relative velocity that a
-// smooth (linear) flow explains, from the velocity gradients at both ends.
+// The smoothness limiters of ViscosityParams::q2_limiter and q1_limiter:
+// the fraction phi of one stress point -> velocity point pair's relative
+// velocity that a smooth (linear) flow explains, from the velocity
+// gradients at both ends.
 
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/mat.hpp>
@@ -10,7 +11,8 @@
 
 namespace hullpoint {
 
-// Velocity gradients at both ends of the stress -> velocity pairs, in the
+// Velocity gradients at both ends of the stress -> velocity pairs (for
+// either limiter; the name is the first one's), in the
 // layout of mls_velocity_gradient, (n, Geometry::gradient_components): one
 // row per stress point, and one per velocity point of the set that
 // tensor_viscosity sees (mean_stress_gradient fills it from the first).
@@ -45,6 +47,17 @@ struct Q2Limiter {
     const double gs = dot(x, L_s * x), gv = dot(x, block(gradients.velocity, j) * x);
     if (!((gs > 0.0 && gv > 0.0) || (gs < 0.0 && gv < 0.0))) return 0.0;
     const double r = math::min(gs / gv, gv / gs);
+    return r * r;
+  }
+
+  // Q1's phi = r^2 with r = max(0, a . b) / max(|a|^2, |b|^2) for the
+  // predicted relative velocities a = L_s x, b = L_j x: 1 when they are
+  // equal, 0 when they are not alike or either end predicts nothing.
+  KOKKOS_INLINE_FUNCTION double phi_vector(const Mat<D>& L_s, int j, const Vec<D>& x) const {
+    const Vec<D> a = L_s * x, b = block(gradients.velocity, j) * x;
+    const double ab = dot(a, b), largest = math::max(dot(a, a), dot(b, b));
+    if (!(ab > 0.0)) return 0.0;
+    const double r = ab / largest;
     return r * r;
   }
 };

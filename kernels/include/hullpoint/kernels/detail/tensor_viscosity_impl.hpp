@@ -24,11 +24,12 @@ struct ViscosityCoefficients {
   bool hoop_q1;
   bool hoop_q2;
   bool q2_limiter;
+  bool q1_limiter;
 
   static ViscosityCoefficients from(const ViscosityParams& p) {
     const double f2 = p.velocity_floor * p.velocity_floor;
     return ViscosityCoefficients{p.a1,      p.a2,      p.switch_tolerance * p.switch_tolerance, f2 * f2,
-                                 p.hoop_q1, p.hoop_q2, p.q2_limiter};
+                                 p.hoop_q1, p.hoop_q2, p.q2_limiter, p.q1_limiter};
   }
 };
 
@@ -69,8 +70,9 @@ struct ViscosityEvaluator {
     for (int a = 0; a < D; ++a)
       for (int b = 0; b < D; ++b) s2[a][b] = m1[a][b] = 0.0;
     double w_sum = 0.0;   // (V2) denominator
-    double phi_sum = 0.0;  // sum w phi, the limiter's (V2)-weighted mean numerator
-    const Mat<D> L_s = k.q2_limiter ? limiter.stress_gradient(i) : Mat<D>::zero();
+    double phi_sum = 0.0;  // sum w phi, the Q2 limiter's (V2)-weighted mean numerator
+    double phi1_sum = 0.0, speed_sum = 0.0;  // the Q1 limiter's sum |u| phi and sum |u|
+    const Mat<D> L_s = (k.q2_limiter || k.q1_limiter) ? limiter.stress_gradient(i) : Mat<D>::zero();
     double u4_sum = 0.0;  // Variant B denominator
     double r_sum = 0.0;   // tr G, for the hoop length scale
     double xx_sum = 0.0;  // sum |x|^2 over the n_dir neighbours with a direction
@@ -109,6 +111,11 @@ struct ViscosityEvaluator {
       ++n_dir;
       for (int a = 0; a < D; ++a)
         for (int b = 0; b < D; ++b) m1[a][b] += inv_r * x[a] * u[b];
+      if (k.q1_limiter) {  // weighted like the pair's share of Q1, |n (x) u| = |u|
+        const double speed = math::sqrt(uu);
+        phi1_sum += speed * limiter.phi_vector(L_s, j, x);
+        speed_sum += speed;
+      }
       if (approaching(xu, xx, uu, k.switch_tol2)) {
         const double xu_r = xu * inv_r;
         const double t = xu_r * xu_r * inv_u2_max;  // |u|^2 cos^2, in units of max |u|^2 for (V2)
@@ -145,7 +152,11 @@ struct ViscosityEvaluator {
       keep2 = keep * keep;
     }
     scale2 *= keep2;
-    const double scale1 = -k.a1 * rho_i * c(i);
+    double scale1 = -k.a1 * rho_i * c(i);
+    if (k.q1_limiter && speed_sum > 0.0) {  // also scales the hoop Q1 below
+      const double keep = 1.0 - phi1_sum / speed_sum;
+      scale1 *= keep * keep;
+    }
 
     PointViscosity<D> out;
     for (int a = 0; a < D; ++a)

@@ -81,16 +81,18 @@ void check_tensor_viscosity_args(const SX& stress_x, const SU& stress_u, const R
   require_extents(Q, ns, static_cast<std::size_t>(q_components), what, "Q");
 }
 
-// The limiter's gradients, when ViscosityParams::q2_limiter asks for them.
+// The limiters' gradients, when ViscosityParams::q2_limiter or q1_limiter
+// asks for them.
 template <class Geometry, class Mem>
-void check_q2_limiter_args(const Q2LimiterGradients<Mem>& g, std::size_t ns, std::size_t nv,
-                           const ViscosityParams& params, const std::string& what) {
-  if (!params.q2_limiter) return;
-  if (params.q2 != Q2Form::normalized)
+void check_limiter_args(const Q2LimiterGradients<Mem>& g, std::size_t ns, std::size_t nv,
+                        const ViscosityParams& params, const std::string& what) {
+  if (!params.q2_limiter && !params.q1_limiter) return;
+  if (params.q2_limiter && params.q2 != Q2Form::normalized)
     throw Error(what + ": ViscosityParams::q2_limiter needs Q2Form::normalized (V2)");
+  const std::string which = params.q2_limiter ? "q2_limiter" : "q1_limiter";
   if (!g.stress.data() || !g.velocity.data())
-    throw Error(what + ": ViscosityParams::q2_limiter needs the stress- and velocity-point gradients "
-                       "(the Q2LimiterGradients overload)");
+    throw Error(what + ": ViscosityParams::" + which +
+                " needs the stress- and velocity-point gradients (the Q2LimiterGradients overload)");
   const auto nc = static_cast<std::size_t>(Geometry::gradient_components);
   require_extents(g.stress, ns, nc, what, "Q2LimiterGradients::stress");
   require_extents(g.velocity, nv, nc, what, "Q2LimiterGradients::velocity");
