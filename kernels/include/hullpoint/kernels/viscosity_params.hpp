@@ -84,10 +84,8 @@ struct ViscosityParams {
   // (vectors, so that shear along a pair counts too; r = 1 for equal ones).
   // Smooth flow keeps little Q1; a sawtooth or checkerboard, where the
   // neighbours' gradients disagree, keeps it whole. Less damped noise costs
-  // energy conservation (the Taylor rz deck's error goes from -4.7 % to
-  // -9 %), and Noh needs Q1 whole (its rz deck fails with this on); the
-  // Taylor rz deck turns it on for a rod 6 % rather than 13 % long. Needs
-  // the gradients (the Q2LimiterGradients overload). Off by default.
+  // energy conservation, and Noh needs Q1 whole (README, Taylor anvil).
+  // Needs the gradients (the Q2LimiterGradients overload). Off by default.
   bool q1_limiter = false;
 };
 

@@ -50,6 +50,13 @@ struct Q2Limiter {
     return r * r;
   }
 
+  // (1 - phi)^2, the fraction of Q that a limiter keeps, for the weighted
+  // mean phi = phi_sum / weight_sum (weight_sum > 0).
+  KOKKOS_INLINE_FUNCTION static double kept_fraction(double phi_sum, double weight_sum) {
+    const double keep = 1.0 - phi_sum / weight_sum;
+    return keep * keep;
+  }
+
   // Q1's phi = r^2 with r = max(0, a . b) / max(|a|^2, |b|^2) for the
   // predicted relative velocities a = L_s x, b = L_j x: 1 when they are
   // equal, 0 when they are not alike or either end predicts nothing.

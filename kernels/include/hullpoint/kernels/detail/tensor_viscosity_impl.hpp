@@ -146,17 +146,10 @@ struct ViscosityEvaluator {
       scale2 = k.a2 * rho_i;
     }
     // The limiter scales the whole Q2, keeping the (V2) tensor's shape.
-    double keep2 = 1.0;
-    if (k.q2_limiter && w_sum > 1e-290) {
-      const double keep = 1.0 - phi_sum / w_sum;
-      keep2 = keep * keep;
-    }
+    const double keep2 = (k.q2_limiter && w_sum > 1e-290) ? limiter.kept_fraction(phi_sum, w_sum) : 1.0;
     scale2 *= keep2;
     double scale1 = -k.a1 * rho_i * c(i);
-    if (k.q1_limiter && speed_sum > 0.0) {  // also scales the hoop Q1 below
-      const double keep = 1.0 - phi1_sum / speed_sum;
-      scale1 *= keep * keep;
-    }
+    if (k.q1_limiter && speed_sum > 0.0) scale1 *= limiter.kept_fraction(phi1_sum, speed_sum);  // and the hoop Q1
 
     PointViscosity<D> out;
     for (int a = 0; a < D; ++a)
