@@ -22,8 +22,8 @@
 //
 // An app reads its own time-step floor key (DualHydroParams::dt_floor) into
 // HydroDeck::dt_floor. An initial_radius whose circle holds more candidates
-// than the hull selection's fixed capacity (64 in 2D, 160 in 3D: about 4.5
-// spacings in 2D, 3.3 in 3D) stops the run before step 1 with a message
+// than the hull selection's fixed capacity (64 in 2D, 256 in 3D: about 4.5
+// spacings in 2D, 3.9 in 3D) stops the run before step 1 with a message
 // naming the particle and "overflow" (exit_run_failed).
 
 #include <hullpoint/core/error.hpp>

@@ -21,10 +21,12 @@ namespace hullpoint {
 namespace detail {
 
 // Candidate capacity per target: the 3D walk reaches up to 64 velocity
-// points around a body-centred stress point, more once the lattice deforms.
+// points around a body-centred stress point, more once the lattice deforms:
+// in the 3D Noh octant's converging inflow, stress points near an axis
+// reach 161 at 24 us (25 neighbours each), so 3D holds 256.
 template <int Dim>
 constexpr int dual_max_candidates() {
-  return Dim == 2 ? 64 : 160;
+  return Dim == 2 ? 64 : 256;
 }
 
 template <class Geometry, class ExecSpace, class Mem>

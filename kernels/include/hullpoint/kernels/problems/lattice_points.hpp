@@ -3,7 +3,7 @@
 // lists index with 32-bit offsets (build_neighbor_list refuses more than
 // 2^31 entries); 2^31 / 64 points keep a run's lists below that at the 2-D
 // candidate capacity of 64 and well inside int indices everywhere (3-D
-// candidate lists, up to 160 a point, then rely on build_neighbor_list's
+// candidate lists, up to 256 a point, then rely on build_neighbor_list's
 // check). Counts are taken as doubles: a too fine spacing is reported, not
 // wrapped around.
 
