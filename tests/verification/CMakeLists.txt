@@ -31,18 +31,19 @@ if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
 endif()
 # hullpoint-noh against the exact solution (issue 7): the cylindrical
 # paper-size case within the issue's tolerances, the L1 error falling from
-# the rz paper case to its 2x refinement, and restart equivalence.
+# the rz paper case to its 2x refinement, the 3D octant running to its end,
+# and restart equivalence.
 if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
-  foreach(_case cylindrical refinement restart)
+  foreach(_case cylindrical refinement spherical_3d restart)
     add_test(NAME noh_app_${_case}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_noh_app.py $<TARGET_FILE:hullpoint-noh>
               ${PROJECT_SOURCE_DIR}/apps/noh ${CMAKE_CURRENT_BINARY_DIR}/noh_app ${_case})
   endforeach()
-  # The 2x run takes ~3 min in Release on 2 cores, ~10 times longer unoptimised and sanitized.
+  # The 2x run and the 3D octant take ~3 min each in Release on 2 cores, ~10 times longer unoptimised and sanitized.
   if(CMAKE_BUILD_TYPE STREQUAL "Debug")
-    set_tests_properties(noh_app_refinement PROPERTIES TIMEOUT 7200)
+    set_tests_properties(noh_app_refinement noh_app_spherical_3d PROPERTIES TIMEOUT 7200)
   else()
-    set_tests_properties(noh_app_refinement PROPERTIES TIMEOUT 1200)
+    set_tests_properties(noh_app_refinement noh_app_spherical_3d PROPERTIES TIMEOUT 1200)
   endif()
   # The short restart run is the app run of the sanitizer job (ctest -L smoke).
   set_tests_properties(noh_app_restart PROPERTIES LABELS smoke)

@@ -9,6 +9,10 @@ CASE is one of
                within 2 cm on every ray (issue 7)
   refinement   apps/noh/noh-rz.toml and noh-rz-2x.toml to 60 us: both
                complete and the L1 density error falls with refinement
+  spherical_3d apps/noh/noh-sph-3d.toml to 30 us: the run completes, the
+               shock (from the binned profile) is at 10 cm within 2 cm,
+               the mass is that of the octant and the total energy is
+               conserved within 2 %
   restart      a short rz run restarted from a mid-run restart file ends
                with a restart file and profile identical byte for byte to
                the uninterrupted run's; a shorter fresh run into the same
@@ -64,6 +68,23 @@ def case_refinement(app, deck_dir, work):
         fail(f"L1 density error does not fall with refinement: {base['density_L1']} -> {fine['density_L1']}")
 
 
+def case_spherical_3d(app, deck_dir, work):
+    s = run_deck(app, os.path.join(deck_dir, "noh-sph-3d.toml"), os.path.join(work, "sph"))
+    r, r_exact = s["shock_radius"], s["shock_radius_exact"]
+    e0, e1 = s["total_energy_initial"], s["total_energy_final"]
+    print(f"shock {r:.3f} cm (exact {r_exact:.3f}), plateau {s['plateau_density_mean']:.2f}, "
+          f"energy {e1 / e0 - 1:+.4f}, steps {s['steps']}")
+    if abs(r_exact - 10.0) > 1e-9:
+        fail(f"shock_radius_exact {r_exact}, expected 10")
+    if not abs(r - r_exact) <= 2.0:
+        fail(f"shock radius {r} not within 2 cm of {r_exact}")
+    mass = s["extent"] ** 3  # rho0 = 1 over the octant
+    if not abs(s["total_mass"] - mass) <= 1e-9 * mass:
+        fail(f"total mass {s['total_mass']}, expected {mass}")
+    if not abs(e1 - e0) <= 0.02 * e0:
+        fail(f"total energy {e0} -> {e1}, more than 2 % off")
+
+
 def case_restart(app, deck_dir, work):
     with open(os.path.join(deck_dir, "noh-rz.toml")) as f:
         text = f.read()
@@ -100,7 +121,8 @@ def main():
     if len(sys.argv) != 5:
         fail("usage: check_noh_app.py APP DECK_DIR WORK_DIR CASE")
     app, deck_dir, work, case = sys.argv[1:]
-    cases = {"cylindrical": case_cylindrical, "refinement": case_refinement, "restart": case_restart}
+    cases = {"cylindrical": case_cylindrical, "refinement": case_refinement, "spherical_3d": case_spherical_3d,
+             "restart": case_restart}
     if case not in cases:
         fail(f"unknown case {case}")
     cases[case](app, deck_dir, os.path.join(work, case))
