@@ -6,7 +6,7 @@ const std::vector<std::string>& hydro_deck_keys() {
   static const std::vector<std::string> keys = {
       "viscosity.a1",      "viscosity.a2",      "viscosity.q1_form",
       "viscosity.q2_form", "viscosity.hoop_q1", "viscosity.hoop_q2", "viscosity.q2_limiter", "viscosity.q1_limiter",
-      "stabilization.hourglass_linear",         "stabilization.hourglass_quadratic",
+      "scheme.stress_force", "stabilization.hourglass_linear",         "stabilization.hourglass_quadratic",
       "neighbors.blend",   "neighbors.initial_radius", "neighbors.free_surface_affine",
       "time.cfl",          "time.growth_cap"};
   return keys;
@@ -20,6 +20,7 @@ std::vector<std::string> with_hydro_deck_keys(std::vector<std::string> app_keys)
 
 HydroDeck read_hydro_deck(const io::Deck& deck, const HydroDeck& defaults) {
   HydroDeck h = defaults;
+  h.stress_force = io::require_one_of(deck, "scheme.stress_force", {"divergence", "compatible"}, defaults.stress_force);
   h.a1 = io::require_nonnegative(deck, "viscosity.a1");
   h.a2 = io::require_nonnegative(deck, "viscosity.a2");
   h.q1_form = io::require_one_of(deck, "viscosity.q1_form", {"symmetrized", "literal"}, defaults.q1_form);
@@ -52,6 +53,7 @@ HydroDeck read_hydro_deck(const io::Deck& deck, const HydroDeck& defaults) {
 
 DualHydroParams hydro_params(const HydroDeck& h, std::uint32_t symmetry_planes) {
   DualHydroParams p;
+  p.stress_force = h.stress_force == "compatible" ? StressForce::compatible : StressForce::divergence;
   p.viscosity.a1 = h.a1;
   p.viscosity.a2 = h.a2;
   p.viscosity.q1 = Q1Form::symmetrized;  // read_hydro_deck refuses "literal"

@@ -10,6 +10,8 @@
 //                q2_limiter = true | false (ViscosityParams::q2_limiter; needs
 //                  q2_form "normalized")                        optional (false)
 //                q1_limiter = true | false (ViscosityParams::q1_limiter)   optional (false)
+//   [scheme]     stress_force = "divergence" | "compatible"
+//                  (DualHydroParams::stress_force)              optional ("divergence")
 //   [stabilization] hourglass_linear >= 0, hourglass_quadratic >= 0   optional (1, 0; 0, 0: off)
 //   [neighbors]  blend in [0, 1]                                 optional (0.75)
 //                initial_radius >= 1 (in spacings): the first step's
@@ -55,6 +57,7 @@ struct HydroDeck {
   double cfl = 0.8;
   double growth_cap = 1.1;
   double dt_floor = DualHydroParams{}.dt_floor;  // us; the app's own key
+  std::string stress_force = "divergence";  // DualHydroParams::stress_force
 };
 
 // The dotted keys above, for Deck::reject_unknown.

@@ -49,7 +49,15 @@ struct HourglassParams {
   double quadratic = 0.0;
 };
 
+// How the acting stress moves the velocity points: the MLS divergence at
+// each velocity point (M5, M13: the paper's scheme), or the exact transpose
+// of the stress points' velocity gradient (detail/compatible_stress_force.hpp),
+// whose work equals the stress points' heating, so that total energy and
+// momentum are kept by the semi-discrete scheme.
+enum class StressForce { divergence, compatible };
+
 struct DualHydroParams {
+  StressForce stress_force = StressForce::divergence;
   ViscosityParams viscosity{};
   HourglassParams hourglass{};
   MlsParams mls{};

@@ -26,6 +26,7 @@
 
 #include <hullpoint/core/error.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>
+#include <hullpoint/kernels/detail/compatible_stress_force.hpp>
 #include <hullpoint/kernels/detail/dual_hydro_rates.hpp>
 #include <hullpoint/kernels/detail/hourglass_damping.hpp>
 #include <hullpoint/kernels/detail/state_checks.hpp>
@@ -181,7 +182,57 @@ class DualHydroStepper {
             detail::ActingStress<Geometry>::compute(i, p, S, Q, flags, sx, vx, off, idx, sigma);
           });
     }
-    // 6. velocity points: density and divergence of the acting stress
+    // 6. velocity points: density and divergence of the acting stress, or
+    // the compatible force
+    if (params_.stress_force == StressForce::compatible) {
+      if (!hourglass) detail::build_hourglass_transpose(space_, mirrors_, hg_);
+      const std::size_t nnz = mirrors_.list.nnz();
+      if (entry_force_.extent(0) != nnz)
+        entry_force_ = VectorView<Mem>(
+            Kokkos::view_alloc(space_, Kokkos::WithoutInitializing, "hullpoint::dual_hydro::entry_force"), nnz, D);
+      detail::compatible_entry_forces<Geometry>(space_, s.x, sigma_, s.mass, rho, flags, mirrors_, mls, entry_force_);
+      const auto u = v.u, xv = r.xv, uv = r.uv;
+      Kokkos::parallel_for(
+          "hullpoint::dual_hydro::velocity_rates", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_v),
+          KOKKOS_LAMBDA(int i) {
+            for (int a = 0; a < D; ++a) {
+              xv(i, a) = u(i, a);
+              uv(i, a) = 0.0;
+            }
+          });
+      detail::add_entry_acceleration<D>(space_, mirrors_, hg_, entry_force_, v.mass, r.uv);
+    } else {
+      velocity_divergence_rates(y, r, at);
+    }
+    if (hourglass) detail::add_hourglass_acceleration<D>(space_, mirrors_, hg_, v.mass, r.uv);
+    // 7. stress-point rates
+    {
+      const auto L = L_, sigma = sigma_, S = s.S;
+      const auto xs = r.xs, dS = r.S;
+      const auto drho = r.rho, de = r.e;
+      const auto heat = hg_.heat;
+      Kokkos::parallel_for(
+          "hullpoint::dual_hydro::stress_rates", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_s),
+          KOKKOS_LAMBDA(int i) {
+            const auto Li = load_velocity_gradient<Geometry>(L, i);
+            double sig[nc];
+            for (int k = 0; k < nc; ++k) sig[k] = sigma(i, k);
+            for (int a = 0; a < D; ++a) xs(i, a) = u_s(i, a);
+            drho(i) = -rho(i) * velocity_divergence(Li);
+            de(i) = detail::stress_power<Geometry>(sig, Li) / rho(i) + (hourglass ? heat(i) : 0.0);
+            store_stress<Geometry>(dS, i, deviatoric_rate<Geometry>(Li, load_stress<Geometry>(S, i), material.strength));
+          });
+    }
+  }
+
+  // Step 6 of the paper's scheme: rho_v (M6) and the divergence of the
+  // acting stress (M5, M13) at the velocity points.
+  void velocity_divergence_rates(const State& y, DualRates<D, Mem>& r, const std::string& at) {
+    const auto& s = y.stress;
+    const auto& v = y.velocity;
+    const int n_s = s.size(), n_v = v.size();
+    const MlsParams mls = params_.mls;
+    const auto rho = s.rho;
     using Unmanaged2D = Kokkos::View<double**, Kokkos::LayoutLeft, Mem, Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
     const Unmanaged2D rho_field(rho.data(), static_cast<std::size_t>(n_s), 1);
     mls_interpolate<Geometry>(space_, v.x, s.x, rho_field, y.vel_to_stress, mls, rho_v_, status_v_);
@@ -211,27 +262,8 @@ class DualHydroStepper {
             }
           });
     }
-    if (hourglass) detail::add_hourglass_acceleration<D>(space_, mirrors_, hg_, v.mass, r.uv);
     detail::require_positive(space_, Kokkos::subview(rho_v_, Kokkos::ALL, 0), at, "velocity point",
                              "interpolated density");
-    // 7. stress-point rates
-    {
-      const auto L = L_, sigma = sigma_, S = s.S;
-      const auto xs = r.xs, dS = r.S;
-      const auto drho = r.rho, de = r.e;
-      const auto heat = hg_.heat;
-      Kokkos::parallel_for(
-          "hullpoint::dual_hydro::stress_rates", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_s),
-          KOKKOS_LAMBDA(int i) {
-            const auto Li = load_velocity_gradient<Geometry>(L, i);
-            double sig[nc];
-            for (int k = 0; k < nc; ++k) sig[k] = sigma(i, k);
-            for (int a = 0; a < D; ++a) xs(i, a) = u_s(i, a);
-            drho(i) = -rho(i) * velocity_divergence(Li);
-            de(i) = detail::stress_power<Geometry>(sig, Li) / rho(i) + (hourglass ? heat(i) : 0.0);
-            store_stress<Geometry>(dS, i, deviatoric_rate<Geometry>(Li, load_stress<Geometry>(S, i), material.strength));
-          });
-    }
   }
 
   const TensorView<Mem>& viscosity() const { return Q_; }
@@ -391,6 +423,7 @@ class DualHydroStepper {
   Material material_;
   DualHydroParams params_;
   VectorView<Mem> u_s_, div_;
+  VectorView<Mem> entry_force_;  // StressForce::compatible: -c_k per augmented entry
   detail::HourglassWork<Mem> hg_;
   TensorView<Mem> L_, Q_, sigma_, rho_v_;
   TensorView<Mem> L_v_, L_v_mirrored_;  // the limiters' velocity-point gradients

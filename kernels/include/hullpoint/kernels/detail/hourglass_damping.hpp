@@ -148,16 +148,18 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
       });
 }
 
-// Acceleration of each real velocity point from the forces on its entries.
+// Acceleration of each real velocity point from per-entry forces (nnz, dim)
+// on the augmented list, a mirror image's reflected, summed over the
+// transpose in its fixed order.
 template <int Dim, class ExecSpace, class Mem, class MV, class Acc>
-void add_hourglass_acceleration(const ExecSpace& space, const SymmetryMirrors<Mem>& m, const HourglassWork<Mem>& w,
-                                const MV& mv, const Acc& acc) {
+void add_entry_acceleration(const ExecSpace& space, const SymmetryMirrors<Mem>& m, const HourglassWork<Mem>& w,
+                            const VectorView<Mem>& force, const MV& mv, const Acc& acc) {
   const auto t_off = w.t_off, t_entry = w.t_entry;
-  const auto force = w.edge_force;
   const auto idx = m.list.indices, axes = m.axes;
   const int n_v = m.n_v;
   Kokkos::parallel_for(
-      "hullpoint::dual_hydro::hourglass::gather", Kokkos::RangePolicy<ExecSpace>(space, 0, n_v), KOKKOS_LAMBDA(int j) {
+      "hullpoint::dual_hydro::entry_force_gather", Kokkos::RangePolicy<ExecSpace>(space, 0, n_v),
+      KOKKOS_LAMBDA(int j) {
         double f[Dim] = {};
         for (int p = t_off(j); p < t_off(j + 1); ++p) {
           const int k = t_entry(p);
@@ -168,6 +170,13 @@ void add_hourglass_acceleration(const ExecSpace& space, const SymmetryMirrors<Me
         if (mv(j) > 0.0)
           for (int a = 0; a < Dim; ++a) acc(j, a) += f[a] / mv(j);
       });
+}
+
+// Acceleration of each real velocity point from the hourglass forces on its entries.
+template <int Dim, class ExecSpace, class Mem, class MV, class Acc>
+void add_hourglass_acceleration(const ExecSpace& space, const SymmetryMirrors<Mem>& m, const HourglassWork<Mem>& w,
+                                const MV& mv, const Acc& acc) {
+  add_entry_acceleration<Dim>(space, m, w, w.edge_force, mv, acc);
 }
 
 }  // namespace hullpoint::detail
