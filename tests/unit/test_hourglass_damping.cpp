@@ -83,10 +83,11 @@ Result damp(const Lattice& l, const std::vector<double>& vu, const HourglassPara
   hp::TensorView<Mem> L("L", l.ns(), Geometry::gradient_components);
   hp::mls_stress_point_velocity<Geometry>(space, sx, m.x, m.u, m.list, mls, us, status);
   hp::mls_velocity_gradient<Geometry>(space, sx, us, m.x, m.u, m.list, mls, L, status);
+  hp::detail::MirrorTranspose<Mem> transpose;
+  hp::detail::build_mirror_transpose(space, m, transpose);
   hp::detail::HourglassWork<Mem> w;
-  hp::detail::build_hourglass_transpose(space, m, w);
   hp::detail::hourglass_forces<D>(space, sx, us, L, c, ms, m, mls, hg, w);
-  hp::detail::add_hourglass_acceleration<D>(space, m, w, mv, acc);
+  hp::detail::add_hourglass_acceleration<D>(space, m, transpose, w, mv, acc);
   const auto acc_h = t::to_host(acc);
   const auto heat_h = t::to_host(w.heat);
   Result r;

@@ -161,8 +161,9 @@ class DualHydroStepper {
     const auto rho = s.rho, p = s.p, c = s.c;
     // Hourglass damping from the residuals of the fits of 1.-2.
     const bool hourglass = params_.hourglass.linear > 0.0 || params_.hourglass.quadratic > 0.0;
+    const bool compatible = params_.stress_force == StressForce::compatible;
+    if (hourglass || compatible) detail::build_mirror_transpose(space_, mirrors_, transpose_);
     if (hourglass) {
-      detail::build_hourglass_transpose(space_, mirrors_, hg_);
       detail::hourglass_forces<D>(space_, s.x, u_s_, L_, c, s.mass, mirrors_, mls, params_.hourglass, hg_);
     }
     // 4.-5. viscosity and the acting stress
@@ -184,8 +185,7 @@ class DualHydroStepper {
     }
     // 6. velocity points: density and divergence of the acting stress, or
     // the compatible force
-    if (params_.stress_force == StressForce::compatible) {
-      if (!hourglass) detail::build_hourglass_transpose(space_, mirrors_, hg_);
+    if (compatible) {
       const std::size_t nnz = mirrors_.list.nnz();
       if (entry_force_.extent(0) != nnz)
         entry_force_ = VectorView<Mem>(
@@ -200,11 +200,11 @@ class DualHydroStepper {
               uv(i, a) = 0.0;
             }
           });
-      detail::add_entry_acceleration<D>(space_, mirrors_, hg_, entry_force_, v.mass, r.uv);
+      detail::add_entry_acceleration<D>(space_, mirrors_, transpose_, entry_force_, v.mass, r.uv);
     } else {
       velocity_divergence_rates(y, r, at);
     }
-    if (hourglass) detail::add_hourglass_acceleration<D>(space_, mirrors_, hg_, v.mass, r.uv);
+    if (hourglass) detail::add_hourglass_acceleration<D>(space_, mirrors_, transpose_, hg_, v.mass, r.uv);
     // 7. stress-point rates
     {
       const auto L = L_, sigma = sigma_, S = s.S;
@@ -424,6 +424,7 @@ class DualHydroStepper {
   DualHydroParams params_;
   VectorView<Mem> u_s_, div_;
   VectorView<Mem> entry_force_;  // StressForce::compatible: -c_k per augmented entry
+  detail::MirrorTranspose<Mem> transpose_;  // for the hourglass and compatible forces
   detail::HourglassWork<Mem> hg_;
   TensorView<Mem> L_, Q_, sigma_, rho_v_;
   TensorView<Mem> L_v_, L_v_mirrored_;  // the limiters' velocity-point gradients

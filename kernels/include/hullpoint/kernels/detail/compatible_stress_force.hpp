@@ -14,7 +14,7 @@
 // where S = Sigma (in rz on the axis S_rr + Sigma_tt, since the hoop rate is
 // L_rr there) and h = Sigma_tt / r_s e_r off the axis (the hoop rate u_r / r).
 // The force on the real velocity point behind entry k is -c_k, reflected for
-// a mirror image. So energy is conserved exactly by the semi-discrete scheme;
+// a mirror image (the gather of mirror_transpose.hpp). So energy is conserved exactly by the semi-discrete scheme;
 // momentum too, away from the planes and the rz hoop force (sum_k g_k
 // reproduces constants: sum_k c_k = V_s P h), and angular momentum in planar
 // geometry (sum_k g_k x_k^T = I, Sigma symmetric). On a regular staggered
@@ -29,7 +29,6 @@
 #include <hullpoint/core/geometry.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/particle_flags.hpp>
-#include <hullpoint/kernels/detail/hourglass_damping.hpp>
 #include <hullpoint/kernels/detail/mls_particle_fit.hpp>
 #include <hullpoint/kernels/detail/symmetry_mirrors.hpp>
 
