@@ -87,7 +87,7 @@ Result damp(const Lattice& l, const std::vector<double>& vu, const HourglassPara
   hp::detail::build_mirror_transpose(space, m, transpose);
   hp::detail::HourglassWork<Mem> w;
   hp::detail::hourglass_forces<D>(space, sx, us, L, c, ms, m, mls, hg, w);
-  hp::detail::add_hourglass_acceleration<D>(space, m, transpose, w, mv, acc);
+  hp::detail::add_entry_acceleration<D>(space, m, transpose, w.edge_force, mv, acc);
   const auto acc_h = t::to_host(acc);
   const auto heat_h = t::to_host(w.heat);
   Result r;

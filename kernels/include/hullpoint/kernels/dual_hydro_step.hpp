@@ -204,7 +204,7 @@ class DualHydroStepper {
     } else {
       velocity_divergence_rates(y, r, at);
     }
-    if (hourglass) detail::add_hourglass_acceleration<D>(space_, mirrors_, transpose_, hg_, v.mass, r.uv);
+    if (hourglass) detail::add_entry_acceleration<D>(space_, mirrors_, transpose_, hg_.edge_force, v.mass, r.uv);
     // 7. stress-point rates
     {
       const auto L = L_, sigma = sigma_, S = s.S;

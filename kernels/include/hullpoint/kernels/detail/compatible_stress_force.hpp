@@ -14,8 +14,8 @@
 // where S = Sigma (in rz on the axis S_rr + Sigma_tt, since the hoop rate is
 // L_rr there) and h = Sigma_tt / r_s e_r off the axis (the hoop rate u_r / r).
 // The force on the real velocity point behind entry k is -c_k, reflected for
-// a mirror image (the gather of mirror_transpose.hpp). So energy is conserved exactly by the semi-discrete scheme;
-// momentum too, away from the planes and the rz hoop force (sum_k g_k
+// a mirror image (the gather of mirror_transpose.hpp). So energy is
+// conserved exactly by the semi-discrete scheme; momentum too, away from the planes and the rz hoop force (sum_k g_k
 // reproduces constants: sum_k c_k = V_s P h), and angular momentum in planar
 // geometry (sum_k g_k x_k^T = I, Sigma symmetric). On a regular staggered
 // lattice -c / m_v equals div Sigma / rho (M5) to first order.
@@ -29,6 +29,7 @@
 #include <hullpoint/core/geometry.hpp>
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/particle_flags.hpp>
+#include <hullpoint/kernels/detail/mls_gradient_impl.hpp>
 #include <hullpoint/kernels/detail/mls_particle_fit.hpp>
 #include <hullpoint/kernels/detail/symmetry_mirrors.hpp>
 
@@ -70,13 +71,13 @@ void compatible_entry_forces(const ExecSpace& space, const SX& sx, const Sigma& 
         // Pass 1: g_k into force(k, .), phi_k kept aside through the
         // second fit of pass 2; gbar and the axis test.
         double gbar[D] = {};
-        bool on_axis = false;
+        bool axis = false;  // the gradient kernel's test (write_gradient)
         const double zero[Chunk] = {};
         for (int first = 0; first < end - begin; first += Chunk) {
           const EntryIndicator<decltype(idx)> f{idx, begin, end, first};
           double g[Chunk][D];
           const FitInfo info = constrained_fit_at<D, Chunk>(s, sx, vx, off, idx, -1, mls, f, zero, g);
-          if (first == 0) on_axis = math::abs(sx(s, 0)) <= mls.coincident_tolerance * info.ell;
+          if (first == 0) axis = on_axis(sx(s, 0), mls, info.ell);
           for (int k = 0; k < Chunk && begin + first + k < end; ++k)
             for (int b = 0; b < D; ++b) {
               force(begin + first + k, b) = g[k][b];
@@ -85,7 +86,7 @@ void compatible_entry_forces(const ExecSpace& space, const SX& sx, const Sigma& 
         }
         if constexpr (Geometry::axisymmetric) {
           const double tt = sigma(s, 3);
-          if (on_axis) S[0][0] += tt;
+          if (axis) S[0][0] += tt;
           else h[0] = tt / sx(s, 0);
         }
         // t = P (h - S gbar): what each entry's phi_k multiplies.

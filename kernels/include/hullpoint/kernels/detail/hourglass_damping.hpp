@@ -16,8 +16,9 @@
 // their force, reflected, to the real point.
 //
 // The forces are summed per velocity point over the transpose of the
-// augmented stress -> velocity list (mirror_transpose.hpp), in a fixed
-// order, so the result does not depend on the thread count.
+// augmented stress -> velocity list (mirror_transpose.hpp's
+// add_entry_acceleration with edge_force), in a fixed order, so the result
+// does not depend on the thread count.
 
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/neighbor_list.hpp>
@@ -100,13 +101,6 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
           for (int a = 0; a < Dim; ++a) force(k, a) *= scale * weight(k);
         heat(s) = nu * res2;  // per unit mass of s
       });
-}
-
-// Acceleration of each real velocity point from the hourglass forces on its entries.
-template <int Dim, class ExecSpace, class Mem, class MV, class Acc>
-void add_hourglass_acceleration(const ExecSpace& space, const SymmetryMirrors<Mem>& m, const MirrorTranspose<Mem>& t,
-                                const HourglassWork<Mem>& w, const MV& mv, const Acc& acc) {
-  add_entry_acceleration<Dim>(space, m, t, w.edge_force, mv, acc);
 }
 
 }  // namespace hullpoint::detail

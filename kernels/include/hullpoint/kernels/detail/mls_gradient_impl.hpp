@@ -8,17 +8,23 @@
 
 namespace hullpoint::detail {
 
+// In rz: a target within the coincidence radius of the axis, relative to its
+// largest neighbour distance ell, takes the on-axis limit of the hoop rate.
+KOKKOS_INLINE_FUNCTION bool on_axis(double r, const MlsParams& p, double ell) {
+  return math::abs(r) <= p.coincident_tolerance * ell;
+}
+
 // Writes L (in-plane a * dim + b, then the hoop rate u_r / r for rz). On the
-// axis (r within axis_radius) the hoop rate is the limit L_rr (M12).
+// axis the hoop rate is the limit L_rr (M12).
 template <class Geometry, class LOut>
 KOKKOS_INLINE_FUNCTION void write_gradient(const LOut& L, int i, const double (&g)[Geometry::dim][Geometry::dim],
-                                           const double (&ui)[Geometry::dim], double r, double axis_radius,
+                                           const double (&ui)[Geometry::dim], double r, bool axis,
                                            std::uint32_t& status) {
   constexpr int D = Geometry::dim;
   for (int a = 0; a < D; ++a)
     for (int b = 0; b < D; ++b) L(i, a * D + b) = g[a][b];
   if constexpr (Geometry::axisymmetric) {
-    double hoop = math::abs(r) <= axis_radius ? g[0][0] : ui[0] / r;
+    double hoop = axis ? g[0][0] : ui[0] / r;
     if (!math::isfinite(hoop)) {
       hoop = 0.0;
       status |= neighbor_status::not_finite;
@@ -27,7 +33,7 @@ KOKKOS_INLINE_FUNCTION void write_gradient(const LOut& L, int i, const double (&
   } else {
     (void)ui;
     (void)r;
-    (void)axis_radius;
+    (void)axis;
     (void)status;
   }
 }
@@ -74,7 +80,7 @@ struct VelocityGradientKernel {
     }
     if (st & neighbor_status::not_finite)
       for (int a = 0; a < D; ++a) ui[a] = 0.0;
-    write_gradient<Geometry>(L, i, g, ui, tx(i, 0), params.coincident_tolerance * info.ell, st);
+    write_gradient<Geometry>(L, i, g, ui, tx(i, 0), on_axis(tx(i, 0), params, info.ell), st);
     status(i) = st;
   }
 };
