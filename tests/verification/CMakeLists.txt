@@ -35,6 +35,19 @@ if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
     set_tests_properties(taylor_app_to_rest_2x taylor_app_to_rest_3d PROPERTIES TIMEOUT 1200)
   endif()
 endif()
+# An independent reference for the Taylor anvil (issue 8): a classical HEMP-style
+# rz hydrocode with the decks' copper model that shares no code with
+# hullpoint, checked on its own invariants (energy balance, mass, the elastic
+# bar's wave time, convergence under refinement). Plain C++; 15 s in all.
+if(NOT HULLPOINT_HAS_CUDA)
+  add_executable(taylor_reference taylor_reference.cpp)
+  hullpoint_warnings(taylor_reference)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(taylor_reference PRIVATE -ffp-contract=off)  # the README's figures to the last digit
+  endif()
+  add_test(NAME taylor_reference_oracle
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_taylor_reference.py $<TARGET_FILE:taylor_reference>)
+endif()
 # hullpoint-noh against the exact solution (issue 7): the cylindrical
 # paper-size case within the issue's tolerances, the L1 error falling from
 # the rz paper case to its 2x refinement, the 3D octant running to its end,

@@ -1,0 +1,108 @@
+#!/usr/bin/python3
+"""Self-checks of the Taylor-anvil reference code (taylor_reference.cpp).
+
+Usage: check_taylor_reference.py PATH_TO_BINARY   exit 0 if all checks pass, 1 otherwise.
+
+1. Copper Taylor test, symmetric wall, -f 2: the discrete energy balance closes
+   (|energy_error| < 1 %), mass is conserved to round-off, and the rod comes to
+   rest shorter and with a mushroomed foot.
+2. Elastic test (-v 0.0001, far below yield): no plastic strain, and the axial
+   momentum changes sign when the compression wave reaches the free end, at
+   t = L / c_bar with the bar speed c_bar = sqrt(E / rho0).
+3. Refinement, -f 1, 2, 4 (5 x 33 to 20 x 132 zones): the final length and
+   footprint converge (each step changes them less than the one before, and
+   by under 1 %), so the README's reference figures are the model's, not
+   the zoning's.
+"""
+import math
+import subprocess
+import sys
+
+KEYS = ("final_length_cm", "footprint_radius_cm", "footprint_contact_cm", "t_final_us",
+        "max_plastic_strain", "energy_error", "mass_error", "momentum_sign_change_us", "lift_off_us")
+
+failures = []
+
+
+def run(binary, args):
+    """Run the binary and return its machine-readable final lines as a dict of floats."""
+    cmd = [binary] + args
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)  # a healthy -f 2 run takes ~2 s
+    except (OSError, subprocess.TimeoutExpired) as err:
+        sys.exit("FAIL: could not run %s: %s" % (" ".join(cmd), err))
+    if proc.returncode != 0:
+        sys.exit("FAIL: %s exited with %d\n%s" % (" ".join(cmd), proc.returncode, proc.stderr))
+    values = {}
+    for line in proc.stdout.splitlines():
+        parts = line.split()
+        if len(parts) == 2 and parts[0] in KEYS:
+            values[parts[0]] = float(parts[1])
+    missing = [k for k in KEYS if k not in values]
+    if missing:
+        sys.exit("FAIL: %s printed no %s" % (" ".join(cmd), ", ".join(missing)))
+    return values
+
+
+def check(case, ok, message):
+    print("  %s: %s" % ("ok  " if ok else "FAIL", message))
+    if not ok:
+        failures.append("%s: %s" % (case, message))
+
+
+def taylor_case(binary):
+    case = "Taylor -f 2 (sym wall)"
+    print(case)
+    v = run(binary, ["-f", "2"])
+    check(case, abs(v["energy_error"]) < 0.01,
+          "energy balance (KE+IE+HG+wall_loss)/KE0-1 = %.3e, need |.| < 1e-2" % v["energy_error"])
+    check(case, abs(v["mass_error"]) < 1e-12, "mass error = %.3e, need |.| < 1e-12" % v["mass_error"])
+    check(case, v["t_final_us"] < 150,
+          "stopped at t = %.3f us, need < 150 (KE below 0.5 %% of KE0: rod at rest)" % v["t_final_us"])
+    check(case, v["final_length_cm"] < 2.54, "final length %.5f cm, need < 2.54 (initial)" % v["final_length_cm"])
+    check(case, v["footprint_radius_cm"] > 0.38,
+          "footprint radius %.5f cm, need > 0.38 (initial)" % v["footprint_radius_cm"])
+
+
+def elastic_case(binary):
+    case = "Elastic -f 2 -v 0.0001"
+    print(case)
+    v = run(binary, ["-f", "2", "-v", "0.0001", "-tend", "20", "-kestop", "0"])
+    check(case, v["max_plastic_strain"] == 0, "max plastic strain = %g, need 0" % v["max_plastic_strain"])
+    rho0, c0, G, L = 8.93, 0.394, 0.477, 2.54
+    K = rho0 * c0 ** 2
+    E = 9 * K * G / (3 * K + G)
+    t_wave = L / math.sqrt(E / rho0)
+    t = v["momentum_sign_change_us"]
+    rel = (t - t_wave) / t_wave
+    check(case, abs(rel) < 0.02,
+          "momentum sign change at %.4f us vs L/c_bar = %.4f us (rel. diff %+.2e), need |.| < 2e-2" % (t, t_wave, rel))
+
+
+def refinement_case(binary):
+    case = "Refinement -f 1, 2, 4"
+    print(case)
+    runs = [run(binary, ["-f", f]) for f in ("1", "2", "4")]
+    for key in ("final_length_cm", "footprint_radius_cm"):
+        x = [r[key] for r in runs]
+        print("  %s: %s" % (key, ", ".join("%.5f" % v for v in x)))
+        d1, d2 = abs(x[1] - x[0]), abs(x[2] - x[1])
+        check(case, d2 < d1 and d2 < 0.01 * x[2],
+              "%s changes by %.2e then %.2e, need a smaller second change, under 1 %%" % (key, d1, d2))
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: check_taylor_reference.py PATH_TO_BINARY")
+    taylor_case(sys.argv[1])
+    elastic_case(sys.argv[1])
+    refinement_case(sys.argv[1])
+    if failures:
+        print("FAILED %d check(s):\n  %s" % (len(failures), "\n  ".join(failures)))
+        return 1
+    print("all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
