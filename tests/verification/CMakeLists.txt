@@ -38,7 +38,8 @@ endif()
 # An independent reference for the Taylor anvil (issue 8): a classical HEMP-style
 # rz hydrocode with the decks' copper model that shares no code with
 # hullpoint, checked on its own invariants (energy balance, mass, the elastic
-# bar's wave time, convergence under refinement). Plain C++; 15 s in all.
+# bar's wave time, convergence under refinement) and on its constants against
+# the rz deck's. Plain C++; 15 s in all.
 if(NOT HULLPOINT_HAS_CUDA)
   add_executable(taylor_reference taylor_reference.cpp)
   hullpoint_warnings(taylor_reference)
@@ -46,7 +47,8 @@ if(NOT HULLPOINT_HAS_CUDA)
     target_compile_options(taylor_reference PRIVATE -ffp-contract=off)  # the README's figures to the last digit
   endif()
   add_test(NAME taylor_reference_oracle
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_taylor_reference.py $<TARGET_FILE:taylor_reference>)
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_taylor_reference.py $<TARGET_FILE:taylor_reference>
+            ${PROJECT_SOURCE_DIR}/apps/taylor/taylor-cu-190-rz.toml)
 endif()
 # hullpoint-noh against the exact solution (issue 7): the cylindrical
 # paper-size case within the issue's tolerances, the L1 error falling from

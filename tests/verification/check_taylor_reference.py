@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Self-checks of the Taylor-anvil reference code (taylor_reference.cpp).
 
-Usage: check_taylor_reference.py PATH_TO_BINARY   exit 0 if all checks pass, 1 otherwise.
+Usage: check_taylor_reference.py PATH_TO_BINARY DECK   exit 0 if all checks pass, 1 otherwise.
 
 1. Copper Taylor test, symmetric wall, -f 2: the discrete energy balance closes
    (|energy_error| < 1 %), mass is conserved to round-off, and the rod comes to
@@ -9,7 +9,10 @@ Usage: check_taylor_reference.py PATH_TO_BINARY   exit 0 if all checks pass, 1 o
 2. Elastic test (-v 0.0001, far below yield): no plastic strain, and the axial
    momentum changes sign when the compression wave reaches the free end, at
    t = L / c_bar with the bar speed c_bar = sqrt(E / rho0).
-3. Refinement, -f 1, 2, 4 (5 x 33 to 20 x 132 zones): the final length and
+3. Constants: the rod, the impact speed and every EOS and strength constant
+   the binary prints equal the shipped rz deck's (DECK, the second
+   argument), so the reference answers for the decks' model.
+4. Refinement, -f 1, 2, 4 (5 x 33 to 20 x 132 zones): the final length and
    footprint converge (each step changes them less than the one before, and
    by under 1 %), so the README's reference figures are the model's, not
    the zoning's.
@@ -17,6 +20,7 @@ Usage: check_taylor_reference.py PATH_TO_BINARY   exit 0 if all checks pass, 1 o
 import math
 import subprocess
 import sys
+import tomllib
 
 KEYS = ("final_length_cm", "footprint_radius_cm", "footprint_contact_cm", "t_final_us",
         "max_plastic_strain", "energy_error", "mass_error", "momentum_sign_change_us", "lift_off_us")
@@ -24,8 +28,9 @@ KEYS = ("final_length_cm", "footprint_radius_cm", "footprint_contact_cm", "t_fin
 failures = []
 
 
-def run(binary, args):
-    """Run the binary and return its machine-readable final lines as a dict of floats."""
+def run(binary, args, constants=None):
+    """Run the binary and return its machine-readable final lines as a dict of
+    floats; its `constant KEY VALUE` lines go into `constants` when given."""
     cmd = [binary] + args
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)  # a healthy -f 2 run takes ~2 s
@@ -38,6 +43,8 @@ def run(binary, args):
         parts = line.split()
         if len(parts) == 2 and parts[0] in KEYS:
             values[parts[0]] = float(parts[1])
+        elif len(parts) == 3 and parts[0] == "constant" and constants is not None:
+            constants[parts[1]] = float(parts[2])
     missing = [k for k in KEYS if k not in values]
     if missing:
         sys.exit("FAIL: %s printed no %s" % (" ".join(cmd), ", ".join(missing)))
@@ -79,6 +86,21 @@ def elastic_case(binary):
           "momentum sign change at %.4f us vs L/c_bar = %.4f us (rel. diff %+.2e), need |.| < 2e-2" % (t, t_wave, rel))
 
 
+def constants_case(binary, deck_path):
+    case = "Constants against " + deck_path
+    print(case)
+    printed = {}
+    run(binary, ["-f", "1", "-tend", "0.1"], printed)
+    with open(deck_path, "rb") as f:
+        deck = tomllib.load(f)
+    check(case, len(printed) > 0, "the binary printed %d constants" % len(printed))
+    for key, value in sorted(printed.items()):
+        table, name = key.split(".")
+        in_deck = deck.get(table, {}).get(name)
+        same = in_deck is not None and abs(value - in_deck) <= 1e-12 * abs(in_deck)
+        check(case, same, "%s: reference %.12g, deck %s" % (key, value, in_deck))
+
+
 def refinement_case(binary):
     case = "Refinement -f 1, 2, 4"
     print(case)
@@ -92,10 +114,11 @@ def refinement_case(binary):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: check_taylor_reference.py PATH_TO_BINARY")
+    if len(sys.argv) != 3:
+        sys.exit("usage: check_taylor_reference.py PATH_TO_BINARY DECK")
     taylor_case(sys.argv[1])
     elastic_case(sys.argv[1])
+    constants_case(sys.argv[1], sys.argv[2])
     refinement_case(sys.argv[1])
     if failures:
         print("FAILED %d check(s):\n  %s" % (len(failures), "\n  ".join(failures)))

@@ -35,6 +35,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -479,7 +480,8 @@ bool advance(Simulation& sim) {
   compute_nodal_forces(sim.mesh, sim.nodes, sim.zones, sim.opt.hg, sim.forces);
   update_nodes(sim.mesh, sim.opt, dt, dt_v, sim.forces, sim.nodes, sim.r_new, sim.z_new, sim.work);
   bool ok = update_zones(sim.mat, sim.opt, sim.mesh, sim.nodes, sim.r_new, sim.z_new, dt, sim.t, sim.zones);
-  sim.nodes.r = sim.r_new; sim.nodes.z = sim.z_new;
+  std::swap(sim.nodes.r, sim.r_new);  // update_nodes rewrites every entry of r_new, z_new next cycle
+  std::swap(sim.nodes.z, sim.z_new);
   sim.t += dt; sim.dt_old = dt; sim.steps++;
   return ok;
 }
@@ -536,6 +538,33 @@ struct Events {
   }
 };
 
+// The model's constants under the Taylor decks' key names and units, so that a
+// check can hold them against apps/taylor/taylor-cu-190-rz.toml.
+void print_constants(const Copper& mat, const Options& opt) {
+  const Problem rod;
+  const struct { const char* key; double value; } constants[] = {
+      {"rod.radius_cm", rod.radius},
+      {"rod.length_cm", rod.length},
+      {"rod.impact_speed_m_s", opt.v0 * 1e4},
+      {"eos.rho0_g_cm3", mat.rho0},
+      {"eos.c0_m_s", mat.c0 * 1e4},
+      {"eos.s", mat.s},
+      {"eos.gamma0", mat.gamma0},
+      {"strength.shear_modulus_GPa", mat.G * 100},
+      {"strength.A_MPa", mat.A * 1e5},
+      {"strength.B_MPa", mat.B * 1e5},
+      {"strength.n", mat.n},
+      {"strength.C", mat.C},
+      {"strength.m", mat.m},
+      {"strength.reference_strain_rate_per_s", mat.rate0 * 1e6},
+      {"strength.room_temperature_K", mat.T_room},
+      {"strength.melt_temperature_K", mat.T_melt},
+      {"strength.specific_heat_J_kg_K", mat.cp * 1e8},
+      {"strength.taylor_quinney", mat.chi},
+  };
+  for (const auto& c : constants) std::printf("constant %s %.17g\n", c.key, c.value);
+}
+
 void print_progress_row(const Simulation& sim, const Totals& s, double ke0) {
   Footprint fp = footprint(sim.mesh, sim.nodes);
   std::printf("%9.3f %9.5f %9.5f %9.5f %11.3e %11.3e %11.3e\n", sim.t, rod_length(sim.nodes), fp.bottom_row,
@@ -546,8 +575,10 @@ void print_final_report(const Simulation& sim, const Totals& s, double ke0, doub
   const Zones& zn = sim.zones;
   Footprint fp = footprint(sim.mesh, sim.nodes);
   double eps_max = 0, mass = 0;
-  for (int k = 0; k < sim.mesh.num_zones(); k++) eps_max = std::max(eps_max, zn.eps_p[k]);
-  for (int k = 0; k < sim.mesh.num_zones(); k++) mass += zn.rho[k] * zn.volume[k];
+  for (int k = 0; k < sim.mesh.num_zones(); k++) {
+    eps_max = std::max(eps_max, zn.eps_p[k]);
+    mass += zn.rho[k] * zn.volume[k];
+  }
   std::printf("# steps=%ld dt[min,max]=%.4g %.4g  Tmax=%.1f K\n", sim.steps, sim.dt_min, sim.dt_max,
               *std::max_element(zn.T.begin(), zn.T.end()));
   std::printf("# energy / KE0: KE=%.5f IE=%.5f HG=%.5f wall_loss=%.5f\n", s.kinetic / ke0, s.internal / ke0,
@@ -578,6 +609,7 @@ int main(int argc, char** argv) {
   std::printf("# taylor_reference: %dx%d zones, wall=%s, cQ=%g cL=%g hg=%g v0=%g cfl=%g; mass/rad=%.10g KE0=%.8g\n",
               sim.mesh.nr, sim.mesh.nz, sim.opt.contact_wall ? "contact" : "sym", sim.opt.cq, sim.opt.cl, sim.opt.hg,
               sim.opt.v0, sim.opt.cfl, mass0, ke0);
+  print_constants(sim.mat, sim.opt);
   std::printf("#   t(us)    length   foot_r(bottom row)  foot_r(in contact)  KE/KE0    Eerr/KE0   Pz\n");
 
   Events events;
