@@ -348,6 +348,87 @@ TEMPLATE_LIST_TEST_CASE("neighbors_of_neighbors on random lists", "[kernels][can
   }
 }
 
+// Inserts visits into a UniqueIndexSet<Capacity> on the execution space and
+// returns its size, overflow flag and sorted content.
+template <int Capacity, class Space>
+std::vector<int> unique_on_device(const std::vector<int>& visits, int& size, bool& overflow) {
+  using Mem = typename Space::memory_space;
+  Kokkos::View<int*, Mem> in("hullpoint::test::visits", visits.size()), out("hullpoint::test::set", Capacity + 2);
+  auto h_in = Kokkos::create_mirror_view(in);
+  for (std::size_t k = 0; k < visits.size(); ++k) h_in(k) = visits[k];
+  Kokkos::deep_copy(in, h_in);
+  const int n = static_cast<int>(visits.size());
+  Kokkos::parallel_for(
+      "hullpoint::test::unique_index_set", Kokkos::RangePolicy<Space>(0, 1), KOKKOS_LAMBDA(int) {
+        hullpoint::detail::UniqueIndexSet<Capacity> set;
+        for (int k = 0; k < n; ++k) set.insert(in(k));
+        set.sort();
+        out(0) = set.size;
+        out(1) = set.overflow ? 1 : 0;
+        for (int k = 0; k < set.size; ++k) out(2 + k) = set.data[k];
+      });
+  auto h_out = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), out);
+  size = h_out(0);
+  overflow = h_out(1) != 0;
+  return std::vector<int>(h_out.data() + 2, h_out.data() + 2 + size);
+}
+
+TEMPLATE_LIST_TEST_CASE("UniqueIndexSet: each index once, sorted on request, overflow only past the capacity",
+                        "[kernels][candidate_evolution]", Backends) {
+  using Space = TestType;
+  // Strided indices (lattice layers 1024 and 2^20 apart) and runs of
+  // consecutive ones, each inserted three times in scrambled order: the
+  // table's probing sees collisions and must neither drop nor repeat one.
+  std::vector<int> distinct;
+  for (int k = 0; k < 80; ++k) distinct.push_back(1024 * k);
+  for (int k = 0; k < 80; ++k) distinct.push_back((k + 1) << 20);
+  for (int k = 0; k < 80; ++k) distinct.push_back(5000 + k);
+  std::vector<int> visits;
+  for (int rep = 0; rep < 3; ++rep) visits.insert(visits.end(), distinct.begin(), distinct.end());
+  std::mt19937_64 rng(5);
+  std::shuffle(visits.begin(), visits.end(), rng);
+  int size = 0;
+  bool overflow = true;
+  const std::vector<int> held = unique_on_device<256, Space>(visits, size, overflow);
+  CHECK_FALSE(overflow);
+  std::sort(distinct.begin(), distinct.end());
+  CHECK(held == distinct);
+
+  std::vector<int> repeats;  // repeats of held indices never overflow
+  for (int rep = 0; rep < 4; ++rep)
+    for (int k = 0; k < 8; ++k) repeats.push_back(4096 * k);
+  unique_on_device<8, Space>(repeats, size, overflow);
+  CHECK_FALSE(overflow);
+  CHECK(size == 8);
+  repeats.push_back(7);
+  unique_on_device<8, Space>(repeats, size, overflow);
+  CHECK(overflow);
+  CHECK(size == 8);
+}
+
+TEMPLATE_LIST_TEST_CASE("neighbors_of_neighbors with strided indices", "[kernels][candidate_evolution]", Backends) {
+  using Space = TestType;
+  // Both sets numbered so that neighbours lie 512 and 1024 apart, the
+  // strides of a lattice's layers: the walk's hash sets must keep them apart.
+  const int stride = 512, side = 24, n = stride * side;
+  std::mt19937_64 rng(17);
+  Rows ts_rows(n), st_rows(n);
+  for (int i = 0; i < n; ++i)
+    for (int k = -2; k <= 2; ++k) {
+      const int a = i + k * stride, b = i + 2 * k * stride + static_cast<int>(rng() % 3);
+      if (a >= 0 && a < n) ts_rows[i].push_back(a);
+      if (b >= 0 && b < n) st_rows[i].push_back(b);
+    }
+  for (auto& r : st_rows) {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  const auto ts = to_list<Space>(ts_rows);
+  const auto st = to_list<Space>(st_rows);
+  CHECK(to_rows(hullpoint::neighbors_of_neighbors(Space(), ts, st)) == reference_dual_walk(ts_rows, st_rows));
+  CHECK(to_rows(hullpoint::neighbors_of_neighbors(Space(), ts)) == reference_collocated_walk(ts_rows));
+}
+
 TEMPLATE_LIST_TEST_CASE("neighbors_of_neighbors past the walk's second-level capacity", "[kernels][candidate_evolution]",
                         Backends) {
   using Space = TestType;

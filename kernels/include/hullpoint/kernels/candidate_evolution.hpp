@@ -34,7 +34,7 @@ struct DualNeighborWalk {
     const auto visit_row = [&](int s) {
       for (int c = ts.offsets(s); c < ts.offsets(s + 1); ++c) f(ts.indices(c));
     };
-    SortedIndexSet<second_capacity> second;
+    UniqueIndexSet<second_capacity> second;
     for (int a = ts.offsets(i); a < ts.offsets(i + 1); ++a) {
       const int v = ts.indices(a);
       f(v);

@@ -4,10 +4,11 @@
 //   template <class F> KOKKOS_INLINE_FUNCTION void operator()(int i, F&& f) const
 // that calls f(j) for every index reached from particle i (repeats allowed).
 //
-// Fast path: insertion into a sorted per-thread array of Capacity entries.
-// A row with more distinct indices than that is not truncated: it is redone
-// by repeated minimum search (no scratch, O(distinct x visits)), so Capacity
-// is a performance setting, never a limit on the result.
+// Fast path: a per-thread hash set of Capacity entries; the fill sorts the
+// distinct indices once at the end. A row with more distinct indices than
+// that is not truncated: it is redone by repeated minimum search (no
+// scratch, O(distinct x visits)), so Capacity is a performance setting,
+// never a limit on the result.
 
 #include <hullpoint/core/neighbor_list.hpp>
 
@@ -17,27 +18,57 @@
 
 namespace hullpoint::detail {
 
+// The smallest power of two >= n, and its exponent.
+constexpr int ceil_pow2(int n) { return n <= 1 ? 1 : 2 * ceil_pow2((n + 1) / 2); }
+constexpr int log2_exact(int n) { return n <= 1 ? 0 : 1 + log2_exact(n / 2); }
+
+// The distinct indices a walk visits, in first-visit order. A walk visits
+// each index many times (a hundred or so distinct ones in 3-D, several
+// hundred visits), so membership goes through an open-addressing table at
+// most half full: one or two probes per visit, instead of a binary search
+// (mispredicted branches) and a shift per new entry into a sorted array.
+// Indices are >= 0 (the callers check them first).
 template <int Capacity>
-struct SortedIndexSet {
+struct UniqueIndexSet {
+  static_assert(Capacity >= 1, "UniqueIndexSet: Capacity >= 1");
+  static constexpr int table_size = ceil_pow2(2 * Capacity);
+  static constexpr int table_bits = log2_exact(table_size);
   int data[Capacity];
+  int table[table_size];  // -1: empty
   int size = 0;
   bool overflow = false;
 
+  KOKKOS_INLINE_FUNCTION UniqueIndexSet() {
+    for (int k = 0; k < table_size; ++k) table[k] = -1;
+  }
+
   KOKKOS_INLINE_FUNCTION void insert(int v) {
-    int lo = 0, hi = size;  // first position with data[pos] >= v
-    while (lo < hi) {
-      const int mid = (lo + hi) / 2;
-      if (data[mid] < v) lo = mid + 1;
-      else hi = mid;
+    // Fibonacci hashing (the product's top bits) spreads both runs of
+    // consecutive indices and lattice strides over the table.
+    unsigned h = (static_cast<unsigned>(v) * 2654435769u) >> (32 - table_bits);
+    for (;;) {
+      const int t = table[h];
+      if (t == v) return;
+      if (t < 0) break;
+      h = (h + 1) & static_cast<unsigned>(table_size - 1);
     }
-    if (lo < size && data[lo] == v) return;
     if (size == Capacity) {
       overflow = true;
       return;
     }
-    for (int k = size; k > lo; --k) data[k] = data[k - 1];
-    data[lo] = v;
-    ++size;
+    table[h] = v;
+    data[size++] = v;
+  }
+
+  // data[0, size) ascending. Insertion sort: the walks visit rows that are
+  // themselves sorted, so the first-visit order is nearly ascending.
+  KOKKOS_INLINE_FUNCTION void sort() {
+    for (int a = 1; a < size; ++a) {
+      const int key = data[a];
+      int b = a - 1;
+      for (; b >= 0 && data[b] > key; --b) data[b + 1] = data[b];
+      data[b + 1] = key;
+    }
   }
 };
 
@@ -56,7 +87,7 @@ template <int Capacity, class Walk>
 struct CountUnique {
   Walk walk;
   KOKKOS_INLINE_FUNCTION int operator()(int i) const {
-    SortedIndexSet<Capacity> set;
+    UniqueIndexSet<Capacity> set;
     walk(i, [&](int j) { set.insert(j); });
     if (!set.overflow) return set.size;
     int n = 0;
@@ -69,9 +100,10 @@ template <int Capacity, class Walk>
 struct FillUnique {
   Walk walk;
   KOKKOS_INLINE_FUNCTION void operator()(int i, NeighborSlot slot) const {
-    SortedIndexSet<Capacity> set;
+    UniqueIndexSet<Capacity> set;
     walk(i, [&](int j) { set.insert(j); });
     if (!set.overflow) {
+      set.sort();
       for (int k = 0; k < set.size && k < slot.count; ++k) slot[k] = set.data[k];
       return;
     }
