@@ -7,6 +7,7 @@ add_executable(hullpoint-bench
   mls.cpp
   tensor_viscosity.cpp
   interior_hull.cpp
+  candidate_walk.cpp
   noh_step.cpp)
 find_package(Qhull REQUIRED)
 target_link_libraries(hullpoint-bench PRIVATE hullpoint::hullpoint benchmark::benchmark Eigen3::Eigen)
@@ -22,6 +23,7 @@ set(HULLPOINT_BENCH_FAMILIES
   mls_gradient mls_divergence eigen_mls_gradient eigen_mls_divergence
   tensor_viscosity
   interior_hull qhull_per_particle qhull_delaunay
+  candidate_walk
   noh_step)
 if(HULLPOINT_ENABLE_TESTS AND NOT HULLPOINT_HAS_CUDA)
   foreach(_family IN LISTS HULLPOINT_BENCH_FAMILIES)

@@ -8,12 +8,22 @@
 #include <Kokkos_Core.hpp>
 
 #include <chrono>
+#include <cstdint>
 
 namespace hullpoint::bench {
 
 // Set by main() from --hullpoint_smoke: every benchmark shrinks to a size
 // that runs in milliseconds, so ctest can check that each one still works.
 bool& smoke();
+
+// Deterministic jitter in [-1, 1) from a particle index and a coordinate.
+inline double hash_unit(long i, int a) {
+  std::uint64_t z = static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(a + 1) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
 
 inline long problem_size(long full, long tiny = 256) { return smoke() ? tiny : full; }
 

@@ -36,15 +36,6 @@ namespace {
 // static that outlives Kokkos::finalize, so it must not own Kokkos memory.
 using Rows = Kokkos::View<double**, Kokkos::LayoutLeft, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
 
-// Deterministic jitter in [-1, 1) from a particle index and a coordinate.
-double hash_unit(long i, int a) {
-  std::uint64_t z = static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(a + 1) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;
-}
-
 // The lattice on the host: positions, a velocity field and a stress field,
 // and the neighbour lists as flat CSR arrays.
 template <int D>
@@ -87,7 +78,7 @@ struct Lattice {
     for (long id = 0; id < n_v; ++id) {
       double x[D];
       long t = id;
-      for (int a = 0; a < D; ++a, t /= nn) x[a] = ((t % nn) + 0.2 * hash_unit(id, a)) * h;
+      for (int a = 0; a < D; ++a, t /= nn) x[a] = ((t % nn) + 0.2 * hullpoint::bench::hash_unit(id, a)) * h;
       for (int a = 0; a < D; ++a) vx(id, a) = x[a];
       for (int a = 0; a < D; ++a) vu(id, a) = field(x, a);
     }
@@ -98,7 +89,7 @@ struct Lattice {
       long m[D], t = id;
       for (int a = 0; a < D; ++a, t /= N) {
         m[a] = t % N;
-        x[a] = (m[a] + 0.5 + 0.2 * hash_unit(id + n_v, a)) * h;
+        x[a] = (m[a] + 0.5 + 0.2 * hullpoint::bench::hash_unit(id + n_v, a)) * h;
       }
       for (int a = 0; a < D; ++a) sx(id, a) = x[a];
       for (int a = 0; a < D; ++a) su(id, a) = field(x, a);
