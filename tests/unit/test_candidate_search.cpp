@@ -352,11 +352,8 @@ TEMPLATE_LIST_TEST_CASE("neighbors_of_neighbors on random lists", "[kernels][can
 // returns its size, overflow flag and sorted content.
 template <int Capacity, class Space>
 std::vector<int> unique_on_device(const std::vector<int>& visits, int& size, bool& overflow) {
-  using Mem = typename Space::memory_space;
-  Kokkos::View<int*, Mem> in("hullpoint::test::visits", visits.size()), out("hullpoint::test::set", Capacity + 2);
-  auto h_in = Kokkos::create_mirror_view(in);
-  for (std::size_t k = 0; k < visits.size(); ++k) h_in(k) = visits[k];
-  Kokkos::deep_copy(in, h_in);
+  const auto in = hullpoint::test::to_device<Space>(visits, "hullpoint::test::visits");
+  Kokkos::View<int*, typename Space::memory_space> out("hullpoint::test::set", Capacity + 2);
   const int n = static_cast<int>(visits.size());
   Kokkos::parallel_for(
       "hullpoint::test::unique_index_set", Kokkos::RangePolicy<Space>(0, 1), KOKKOS_LAMBDA(int) {
@@ -367,7 +364,7 @@ std::vector<int> unique_on_device(const std::vector<int>& visits, int& size, boo
         out(1) = set.overflow ? 1 : 0;
         for (int k = 0; k < set.size; ++k) out(2 + k) = set.data[k];
       });
-  auto h_out = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), out);
+  const auto h_out = hullpoint::test::to_host(out);
   size = h_out(0);
   overflow = h_out(1) != 0;
   return std::vector<int>(h_out.data() + 2, h_out.data() + 2 + size);

@@ -8,6 +8,7 @@
 
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/views.hpp>
+#include <hullpoint/kernels/detail/small_sort.hpp>
 #include <hullpoint/kernels/detail/symmetry_mirrors.hpp>
 
 #include <string>
@@ -59,12 +60,7 @@ void build_mirror_transpose(const ExecSpace& space, const SymmetryMirrors<Mem>& 
   // Rows hold a handful of entries: an insertion sort fixes the order.
   Kokkos::parallel_for(
       "hullpoint::dual_hydro::transpose::sort", Kokkos::RangePolicy<ExecSpace>(space, 0, n_v), KOKKOS_LAMBDA(int j) {
-        for (int a = t_off(j) + 1; a < t_off(j + 1); ++a) {
-          const int key = t_entry(a);
-          int b = a - 1;
-          for (; b >= t_off(j) && t_entry(b) > key; --b) t_entry(b + 1) = t_entry(b);
-          t_entry(b + 1) = key;
-        }
+        insertion_sort(t_entry.data() + t_off(j), t_off(j + 1) - t_off(j));
       });
 }
 

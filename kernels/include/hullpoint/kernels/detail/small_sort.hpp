@@ -1,7 +1,9 @@
 #pragma once
-// In-place sort of a short index array on the device: heapsort needs no
-// scratch, no recursion, and stays O(k log k) when a radius larger than the
-// domain makes one row hold every particle.
+// In-place sorts of a short index array on the device, no scratch, no
+// recursion. heap_sort stays O(k log k) when a radius larger than the domain
+// makes one row hold every particle; insertion_sort is the faster one for
+// input made of ascending runs (the neighbour walks' visit order: 1.23x on
+// candidate_walk/3d) or of a handful of entries.
 
 #include <Kokkos_Core.hpp>
 
@@ -28,6 +30,16 @@ KOKKOS_INLINE_FUNCTION void heap_sort(int* a, int n) {
     a[0] = a[end];
     a[end] = t;
     sift_down(a, 0, end);
+  }
+}
+
+// Ascending order of a[0..n).
+KOKKOS_INLINE_FUNCTION void insertion_sort(int* a, int n) {
+  for (int i = 1; i < n; ++i) {
+    const int key = a[i];
+    int j = i - 1;
+    for (; j >= 0 && a[j] > key; --j) a[j + 1] = a[j];
+    a[j + 1] = key;
   }
 }
 

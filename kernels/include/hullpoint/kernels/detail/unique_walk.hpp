@@ -11,6 +11,7 @@
 // never a limit on the result.
 
 #include <hullpoint/core/neighbor_list.hpp>
+#include <hullpoint/kernels/detail/small_sort.hpp>
 
 #include <Kokkos_Core.hpp>
 
@@ -60,16 +61,9 @@ struct UniqueIndexSet {
     data[size++] = v;
   }
 
-  // data[0, size) ascending. Insertion sort: the walks visit rows that are
-  // themselves sorted, so the first-visit order is nearly ascending.
-  KOKKOS_INLINE_FUNCTION void sort() {
-    for (int a = 1; a < size; ++a) {
-      const int key = data[a];
-      int b = a - 1;
-      for (; b >= 0 && data[b] > key; --b) data[b + 1] = data[b];
-      data[b + 1] = key;
-    }
-  }
+  // data[0, size) ascending. The rows a walk visits are each sorted, so the
+  // distinct indices arrive in ascending runs: insertion sort's best case.
+  KOKKOS_INLINE_FUNCTION void sort() { insertion_sort(data, size); }
 };
 
 // Smallest index the walk from i visits that is greater than `after`, or
