@@ -17,54 +17,112 @@
 
 #include <cstdint>
 
+// Keeps rare paths out of the hot kernels: inlined, they bloat them until
+// the compiler stops inlining the small Vec/Mat helpers and spills the
+// accumulators.
+#if defined(__CUDACC__) || defined(__HIPCC__)
+#define HULLPOINT_MLS_NOINLINE __noinline__
+#elif defined(__GNUC__)
+#define HULLPOINT_MLS_NOINLINE __attribute__((noinline))
+#else
+#define HULLPOINT_MLS_NOINLINE
+#endif
+
 namespace hullpoint::detail {
 
-// Inverse of a small symmetric positive semidefinite matrix. Fast path: the
-// adjugate, accepted when the Frobenius condition number (an upper bound of
-// the 2-norm one) is within max_condition. Otherwise the eigen-based
-// pseudo-inverse, which zeroes the directions with lambda <= lambda_max /
-// max_condition (METHOD.md 2.6 step 3); rank < D then means degenerate.
-KOKKOS_FORCEINLINE_FUNCTION Mat<2> mls_inverse(const Mat<2>& A, double max_condition, int& rank) {
-  const double a = A(0, 0), d = A(1, 1), b = 0.5 * (A(0, 1) + A(1, 0));
-  const double det = a * d - b * b;
-  const double frob2 = a * a + d * d + 2.0 * b * b;  // ||A||_F^2 = ||adj A||_F^2 in 2D
-  if (det > 0.0 && frob2 <= max_condition * det) {
-    rank = 2;
-    const double s = 1.0 / det;
-    Mat<2> inv;
-    inv(0, 0) = d * s;
-    inv(1, 1) = a * s;
-    inv(0, 1) = inv(1, 0) = -b * s;
-    return inv;
-  }
+// The eigen-based pseudo-inverse for the rare rank-deficient or
+// ill-conditioned matrix, as a call.
+template <int D>
+HULLPOINT_MLS_NOINLINE KOKKOS_FUNCTION Mat<D> mls_pseudo_inverse(const Mat<D>& A, double max_condition, int& rank) {
   return sym_pseudo_inverse(A, 1.0 / max_condition, rank);
 }
 
-KOKKOS_FORCEINLINE_FUNCTION Mat<3> mls_inverse(const Mat<3>& A, double max_condition, int& rank) {
-  // Six named entries, not loops over the matrix: GCC's SLP vectoriser packs
-  // such loops into pairs assembled through the stack, and the store-to-load
-  // forwarding stalls cost more than the arithmetic.
+// adj(A) and det(A) of a small symmetric matrix (the mean of A and A^T),
+// and whether A passes the inverse's test: det > 0 and a Frobenius
+// condition number ||A||_F ||adj A||_F / det (an upper bound of the 2-norm
+// one) within max_condition. Named entries, not loops over the matrix:
+// GCC's SLP vectoriser packs such loops into pairs assembled through the
+// stack, and the store-to-load forwarding stalls cost more than the
+// arithmetic.
+KOKKOS_FORCEINLINE_FUNCTION bool adjugate(const Mat<2>& A, double max_condition, Mat<2>& adj, double& det) {
+  const double a = A(0, 0), d = A(1, 1), b = 0.5 * (A(0, 1) + A(1, 0));
+  det = a * d - b * b;
+  adj(0, 0) = d;
+  adj(1, 1) = a;
+  adj(0, 1) = adj(1, 0) = -b;
+  const double frob2 = a * a + d * d + 2.0 * b * b;  // ||A||_F^2 = ||adj A||_F^2 in 2D
+  return det > 0.0 && frob2 <= max_condition * det;
+}
+
+KOKKOS_FORCEINLINE_FUNCTION bool adjugate(const Mat<3>& A, double max_condition, Mat<3>& adj, double& det) {
   const double a = A(0, 0), d = A(1, 1), f = A(2, 2);
   const double b = 0.5 * (A(0, 1) + A(1, 0)), c = 0.5 * (A(0, 2) + A(2, 0)), e = 0.5 * (A(1, 2) + A(2, 1));
   const double i00 = d * f - e * e, i01 = c * e - b * f, i02 = b * e - c * d;
   const double i11 = a * f - c * c, i12 = b * c - a * e, i22 = a * d - b * b;
-  const double det = a * i00 + b * i01 + c * i02;
+  det = a * i00 + b * i01 + c * i02;
+  adj(0, 0) = i00;
+  adj(1, 1) = i11;
+  adj(2, 2) = i22;
+  adj(0, 1) = adj(1, 0) = i01;
+  adj(0, 2) = adj(2, 0) = i02;
+  adj(1, 2) = adj(2, 1) = i12;
   const double fa = a * a + d * d + f * f + 2.0 * (b * b + c * c + e * e);
   const double fadj = i00 * i00 + i11 * i11 + i22 * i22 + 2.0 * (i01 * i01 + i02 * i02 + i12 * i12);
-  // kappa_F = ||A||_F ||adj A||_F / det
-  if (det > 0.0 && fa * fadj <= max_condition * max_condition * det * det) {
-    rank = 3;
-    const double s = 1.0 / det;
-    Mat<3> inv;
-    inv(0, 0) = i00 * s;
-    inv(1, 1) = i11 * s;
-    inv(2, 2) = i22 * s;
-    inv(0, 1) = inv(1, 0) = i01 * s;
-    inv(0, 2) = inv(2, 0) = i02 * s;
-    inv(1, 2) = inv(2, 1) = i12 * s;
-    return inv;
-  }
-  return sym_pseudo_inverse(A, 1.0 / max_condition, rank);
+  return det > 0.0 && fa * fadj <= max_condition * max_condition * det * det;
+}
+
+// scale (W S - s s^T) of symmetric S, the entries named as in adjugate().
+KOKKOS_FORCEINLINE_FUNCTION Mat<2> centred_moments(const Mat<2>& S, double W, const Vec<2>& s, double scale) {
+  const double Ws = W * scale, s0 = scale * s[0];
+  Mat<2> M;
+  M(0, 0) = Ws * S(0, 0) - s0 * s[0];
+  M(1, 1) = Ws * S(1, 1) - scale * s[1] * s[1];
+  M(0, 1) = M(1, 0) = Ws * S(0, 1) - s0 * s[1];
+  return M;
+}
+
+KOKKOS_FORCEINLINE_FUNCTION Mat<3> centred_moments(const Mat<3>& S, double W, const Vec<3>& s, double scale) {
+  const double Ws = W * scale, s0 = scale * s[0], s1 = scale * s[1];
+  Mat<3> M;
+  M(0, 0) = Ws * S(0, 0) - s0 * s[0];
+  M(1, 1) = Ws * S(1, 1) - s1 * s[1];
+  M(2, 2) = Ws * S(2, 2) - scale * s[2] * s[2];
+  M(0, 1) = M(1, 0) = Ws * S(0, 1) - s0 * s[1];
+  M(0, 2) = M(2, 0) = Ws * S(0, 2) - s0 * s[2];
+  M(1, 2) = M(2, 1) = Ws * S(1, 2) - s1 * s[2];
+  return M;
+}
+
+// A^-1 = inv_det P for a small symmetric positive semidefinite matrix. Fast
+// path: P the adjugate and inv_det = 1 / det where adjugate() accepts A.
+// Otherwise P the eigen-based pseudo-inverse, which zeroes the directions
+// with lambda <= lambda_max / max_condition (METHOD.md 2.6 step 3), and
+// inv_det = 1; rank < D then means degenerate. The fused fits multiply by
+// inv_det last, so the division overlaps their products.
+template <int D>
+struct MlsInverse {
+  Mat<D> P;
+  double inv_det;
+  int rank;
+};
+
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION MlsInverse<D> mls_deferred_inverse(const Mat<D>& A, double max_condition) {
+  MlsInverse<D> q;
+  double det = 0.0;
+  q.rank = D;
+  const bool adj = adjugate(A, max_condition, q.P, det);
+  if (!adj) q.P = mls_pseudo_inverse(A, max_condition, q.rank);
+  q.inv_det = adj ? 1.0 / det : 1.0;
+  return q;
+}
+
+template <int D>
+KOKKOS_FORCEINLINE_FUNCTION Mat<D> mls_inverse(const Mat<D>& A, double max_condition, int& rank) {
+  MlsInverse<D> q = mls_deferred_inverse(A, max_condition);
+  rank = q.rank;
+  q.P *= q.inv_det;
+  return q.P;
 }
 
 // A x, always inlined: the core operator* is only an inline hint, which GCC

@@ -8,16 +8,6 @@
 
 #include <cstdint>
 
-// Keeps the rare general path out of the hot kernels: inlined, it bloats
-// them until the compiler stops inlining the small Vec/Mat helpers.
-#if defined(__CUDACC__) || defined(__HIPCC__)
-#define HULLPOINT_MLS_NOINLINE __noinline__
-#elif defined(__GNUC__)
-#define HULLPOINT_MLS_NOINLINE __attribute__((noinline))
-#else
-#define HULLPOINT_MLS_NOINLINE
-#endif
-
 namespace hullpoint::detail {
 
 struct FitInfo {

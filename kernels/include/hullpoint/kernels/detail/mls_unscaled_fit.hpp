@@ -77,12 +77,12 @@ struct UnscaledNeighborhood {
     }
   }
 
-  // Walks again like revisit(), f(j, x_j - x_0, w), taking the first Cached
-  // neighbours' w and x_j - x_0 from what the first walk kept (no loads of
-  // their positions, no divisions).
+  // Walks again like revisit(), f(j, x_j - o, w) for an origin o, taking the
+  // first Cached neighbours' w and x_j - o from what the first walk kept (no
+  // loads of their positions, no divisions).
   template <bool InverseSquare, int Cached, class F>
   KOKKOS_FORCEINLINE_FUNCTION void revisit_cached(const double (&w_of)[Cached], const Vec<D> (&d_of)[Cached],
-                                                  const Vec<D>& x0, F&& f) const {
+                                                  const Vec<D>& o, F&& f) const {
     int n = 0;
     for (int k = begin; k < end; ++k) {
       const int j = indices(k);
@@ -91,7 +91,7 @@ struct UnscaledNeighborhood {
         f(j, d_of[n], w_of[n]);
       } else {
         const Vec<D> xj = load_point<D>(sx, j);
-        f(j, xj - x0, InverseSquare ? 1.0 / norm2(xj - xi) : 1.0);
+        f(j, xj - o, InverseSquare ? 1.0 / norm2(xj - xi) : 1.0);
       }
       ++n;
     }
@@ -153,8 +153,9 @@ KOKKOS_FORCEINLINE_FUNCTION bool constrained_gradient_unscaled(const Hood& h, co
   std::uint32_t st = 0;
   const bool ok = h.template walk<InverseSquare>(
       [&](int j, const Vec<D>& d, double w) {
-        add_outer(B, w, d, d);
-        for (int k = 0; k < K; ++k) R[k] += (w * (f(j, k) - fi[k])) * d;
+        const Vec<D> e = w * d;
+        add_outer(B, 1.0, e, d);
+        for (int k = 0; k < K; ++k) R[k] += (f(j, k) - fi[k]) * e;
       },
       max2, used, st);
   if (st) {  // bad input: the caller zeroes the outputs
@@ -163,19 +164,19 @@ KOKKOS_FORCEINLINE_FUNCTION bool constrained_gradient_unscaled(const Hood& h, co
   }
   if (!ok) return false;
   ell = math::sqrt(max2);
-  if (!InverseSquare && max2 > 0.0) {
-    const double s = 1.0 / max2;
-    B *= s;
-    for (int k = 0; k < K; ++k) R[k] *= s;
-  }
-  int rank = 0;
-  const Mat<D> Binv = mls_inverse(B, max_condition, rank);
+  // B^-1 = scale inv_det P for the O(1) matrix scale B (W1's B is O(1)
+  // already); the two factors apply one after the other, as their product
+  // can overflow where the result does not.
+  const double scale = (!InverseSquare && max2 > 0.0) ? 1.0 / max2 : 1.0;
+  if (!InverseSquare) B *= scale;
+  const MlsInverse<D> inv = mls_deferred_inverse(B, max_condition);
+  const int rank = inv.rank;
   bool finite = true;
   for (int k = 0; k < K; ++k) {
-    const Vec<D> gk = mat_vec(Binv, R[k]);
+    const Vec<D> gk = mat_vec(inv.P, R[k]);
     for (int b = 0; b < D; ++b) {
-      g[k][b] = gk[b];
-      finite = finite && math::isfinite(gk[b]);
+      g[k][b] = (gk[b] * inv.inv_det) * scale;
+      finite = finite && math::isfinite(g[k][b]);
     }
   }
   if (!finite)
@@ -248,8 +249,8 @@ KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const Sourc
     C *= s;
     for (int k = 0; k < kc; ++k) R[k] *= s;
   }
-  int rank = 0;
-  const Mat<D> Cinv = mls_inverse(C, max_condition, rank);
+  const MlsInverse<D> inv = mls_deferred_inverse(C, max_condition);
+  const int rank = inv.rank;
   const Vec<D> centroid = dbar + (x0 - h.xi);  // relative to x_i
   bool finite = true;
   for (int k = 0; k < K; ++k) {
@@ -257,7 +258,8 @@ KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const Sourc
     for (int b = 0; b < D; ++b) g[k][b] = 0.0;
   }
   for (int k = 0; k < kc; ++k) {
-    const Vec<D> gk = mat_vec(Cinv, R[k]);
+    Vec<D> gk = mat_vec(inv.P, R[k]);
+    gk *= inv.inv_det;
     c[k] = fref[k] + F[k] / W - dot(gk, centroid);
     finite = finite && math::isfinite(c[k]);
     for (int b = 0; b < D; ++b) {
@@ -274,64 +276,106 @@ KOKKOS_FORCEINLINE_FUNCTION bool centred_fit_unscaled(const Hood& h, const Sourc
   return true;
 }
 
+// One neighbour's term of divergence_unscaled:
+// sum_a += (ws w_j) (P (W d_j - s))_b (sigma_ab,j - ref_ab). A functor, not
+// a lambda, so that it is always inlined: in 3-D GCC otherwise calls it.
+template <int D, int NC, class SourceF>
+struct DivergenceTerm {
+  const SourceF& sigma;
+  const Mat<D>& P;
+  Vec<D> s;
+  double W, ws;
+  const double (&ref)[NC];
+  Vec<D>& sum;
+
+  KOKKOS_FORCEINLINE_FUNCTION void operator()(int j, const Vec<D>& d, double w) const {
+    Vec<D> e = W * d;
+    e -= s;
+    const Vec<D> phi = mat_vec(P, e);
+    const double wj = ws * w;
+    for (int a = 0; a < D; ++a)
+      for (int b = 0; b < D; ++b) {
+        const int k = sym_index<D>(a, b);
+        sum[a] += wj * phi[b] * (sigma(j, k) - ref[k]);
+      }
+  }
+};
+
 // Divergence of a packed symmetric tensor field (M5) without fitting each
-// component: one walk over the positions gives C, then the shape functions
-// Phi_j = w_j C^-1 (x_j - xbar) are contracted with the tensors,
+// component: one walk over the positions gives the moments, then the shape
+// functions Phi_j = w_j C^-1 (x_j - xbar) are contracted with the tensors,
 // div_a = sum_j sum_b Phi_jb (sigma_ab,j - sigma_ab,ref) (sum_j Phi_j = 0),
 // which keeps D accumulators instead of a gradient per component. The
 // reference is the first neighbour's tensor. The first walk keeps the
 // weights and offsets of a lattice cell's worth of neighbours for the
-// second. Declines (returns false) where centred_fit_unscaled would need
-// its second walk, and on coincident neighbours.
+// second.
+// The offsets are the walk's own, d_j = x_j - x_i (a velocity point lies
+// inside its cell, so its offsets are as centred as the first neighbour's
+// would be), and the moments are taken without dividing by W: with
+// s = sum_j w_j d_j and S = sum_j w_j d_j d_j^T, M = W S - s s^T = W C and
+// Phi_j = w_j M^-1 (W d_j - s), so the only division left on the path is
+// the determinant's. M is scaled by ell^2 (W1) or 1 / ell^2 (W0) to be
+// O(1) before the condition test. Declines (returns false) where the
+// cancellation in M costs more than a factor 9 (|s|^2 > 8 tr M, the test
+// of centred_fit_unscaled), and on coincident neighbours.
 template <int D, int NC, bool InverseSquare, class Hood, class SourceF>
 KOKKOS_FORCEINLINE_FUNCTION bool divergence_unscaled(const Hood& h, const SourceF& sigma, double max_condition,
                                                      Vec<D>& div, std::uint32_t& status, double& ell) {
   constexpr int Cached = 1 << D;  // the dual lattice's cell: 4 in 2D, 8 in 3D
   double w_of[Cached];
   Vec<D> d_of[Cached];
-  double max2 = 0.0;
-  CentredMoments<D> m;
-  int used = 0, seen = 0;
+  double max2 = 0.0, W = 0.0, wmax = 0.0;
+  Vec<D> s = Vec<D>::zero();
+  Mat<D> M = Mat<D>::zero();
+  int used = 0, seen = 0, first = -1;
   std::uint32_t st = 0;
   const bool ok = h.template walk<InverseSquare>(
-      [&](int j, const Vec<D>&, double w) {
-        const Vec<D> d = m.add(j, load_point<D>(h.sx, j), w);
+      [&](int j, const Vec<D>& d, double w) {
+        if (first < 0) first = j;
         if (seen < Cached) {
           w_of[seen] = w;
           d_of[seen] = d;
         }
         ++seen;
+        wmax = math::max(wmax, w);
+        W += w;
+        s += w * d;
+        add_outer(M, w, d, d);
       },
       max2, used, st);
   if (st) {
     status = st;
     return true;
   }
-  if (!ok || used == 0) return false;
+  // The products below grow like a power of max2 / min2 (wmax max2 for W1):
+  // beyond 1e16, a coincidence tolerance of 1e-8, the general path takes it.
+  if (!ok || used == 0 || (InverseSquare && !(wmax * max2 <= 1e16))) return false;
   ell = math::sqrt(max2);
-  if (!m.centre()) return false;
-  // W0: invert C / ell^2 and scale Phi back, as the fits do.
-  const double s = (!InverseSquare && max2 > 0.0) ? 1.0 / max2 : 1.0;
-  Mat<D> C = m.C;
-  C *= s;
-  int rank = 0;
-  const Mat<D> Cinv = mls_inverse(C, max_condition, rank);
+  // M^-1 = scale inv_det P for the O(1) matrix scale M; the division by
+  // det overlaps the second walk.
+  const double scale = InverseSquare ? max2 : (max2 > 0.0 ? 1.0 / max2 : 1.0);
+  M = centred_moments(M, W, s, scale);
+  if (!(scale * norm2(s) <= 8.0 * trace(M))) return false;
+  const MlsInverse<D> inv = mls_deferred_inverse(M, max_condition);
+  // The second walk sums w'_j (P e'_j)_b (sigma_ab,j - ref_ab) with weights
+  // and offsets of order one, w'_j = ws w_j (ws = ell^2 for W1, 1 for W0)
+  // and e'_j = (ws / ell) (W d_j - s), so that no length scale overflows
+  // it; then div = sum inv_det / ell, one factor after the other (det
+  // grows with the squared ratio of the largest to the smallest distance).
+  const double ws = InverseSquare ? max2 : 1.0;
+  const double inv_ell = 1.0 / ell, es = InverseSquare ? ell : inv_ell;
   double ref[NC];
-  for (int k = 0; k < NC; ++k) ref[k] = sigma(m.first, k);
-  div = Vec<D>::zero();
-  const Vec<D> dbar = m.dbar;
-  h.template revisit_cached<InverseSquare>(w_of, d_of, m.x0, [&](int j, const Vec<D>& d, double wj) {
-    const double w = wj * s;
-    const Vec<D> phi = mat_vec(Cinv, d - dbar);
-    for (int a = 0; a < D; ++a)
-      for (int b = 0; b < D; ++b) {
-        const int k = sym_index<D>(a, b);
-        div[a] += w * phi[b] * (sigma(j, k) - ref[k]);
-      }
-  });
-  const bool finite = all_finite(div);
-  if (!finite) div = Vec<D>::zero();
-  status = finite ? fit_status(used, D + 1, 0, rank, D) : neighbor_status::not_finite;
+  for (int k = 0; k < NC; ++k) ref[k] = sigma(first, k);
+  // A local sum, not div: stores through the reference could alias the
+  // tensors, so they would be reloaded and the sum kept in memory.
+  Vec<D> sum = Vec<D>::zero();
+  const DivergenceTerm<D, NC, SourceF> add{sigma, inv.P, es * s, es * W, ws, ref, sum};
+  h.template revisit_cached<InverseSquare>(w_of, d_of, h.xi, add);
+  sum *= inv.inv_det;
+  sum *= inv_ell;
+  const bool finite = all_finite(sum);
+  div = finite ? sum : Vec<D>::zero();
+  status = finite ? fit_status(used, D + 1, 0, inv.rank, D) : neighbor_status::not_finite;
   return true;
 }
 
