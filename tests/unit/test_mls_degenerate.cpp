@@ -81,6 +81,23 @@ TEMPLATE_LIST_TEST_CASE("Velocity gradient on collinear and coplanar neighbours 
     CHECK(std::abs(L3.out(0, a * 3 + 1) - G3[a][1]) <= tol * 3.0);
     CHECK(std::abs(L3.out(0, a * 3 + 2)) <= tol * 3.0);  // unresolved direction zeroed
   }
+  // 3D: one neighbour off the axes. Its moment matrix is rank 1 only up to
+  // round-off, and so is its adjugate: a Frobenius condition test alone
+  // takes it for full rank.
+  const double e3[3] = {0.36, 0.48, 0.8};
+  const Rows sxl = points({{0.1, 0.2, 0.3}});
+  const Rows vxl = points({{0.1 + 0.7 * e3[0], 0.2 + 0.7 * e3[1], 0.3 + 0.7 * e3[2]}});
+  for (auto w : all_weights) {
+    const auto Ll = velocity_gradient<Cartesian3D, Space>(sxl, linear_u3(sxl), vxl, linear_u3(vxl), {iota_list(1)},
+                                                          with_weight(w));
+    CHECK(Ll.status[0] == (st::too_few | st::degenerate));
+    REQUIRE(all_finite(Ll.out));
+    for (int a = 0; a < 3; ++a) {
+      const double Ge = G3[a][0] * e3[0] + G3[a][1] * e3[1] + G3[a][2] * e3[2];
+      for (int b = 0; b < 3; ++b)  // minimum-norm solution: G e e^T
+        CHECK(std::abs(Ll.out(0, a * 3 + b) - Ge * e3[b]) <= tol * 3.0);
+    }
+  }
 }
 
 TEMPLATE_LIST_TEST_CASE("Velocity gradient with one neighbour none or only coincident ones is flagged and finite",

@@ -68,7 +68,11 @@ KOKKOS_FORCEINLINE_FUNCTION bool adjugate(const Mat<3>& A, double max_condition,
   adj(1, 2) = adj(2, 1) = i12;
   const double fa = a * a + d * d + f * f + 2.0 * (b * b + c * c + e * e);
   const double fadj = i00 * i00 + i11 * i11 + i22 * i22 + 2.0 * (i01 * i01 + i02 * i02 + i12 * i12);
-  return det > 0.0 && fa * fadj <= max_condition * max_condition * det * det;
+  // A rank-1 matrix (collinear neighbours) has an adjugate of pure
+  // round-off, which passes the ratio; its determinant is round-off of
+  // ||A||_F^3, so a determinant below 1e-12 ||A||_F^3 goes to the
+  // pseudo-inverse, which decides the rank.
+  return det > 0.0 && det * det >= 1e-24 * fa * fa * fa && fa * fadj <= max_condition * max_condition * det * det;
 }
 
 // scale (W S - s s^T) of symmetric S, the entries named as in adjugate().
