@@ -77,12 +77,12 @@ struct UnscaledNeighborhood {
     }
   }
 
-  // Walks again like revisit(), f(j, x_j - o, w) for an origin o, taking the
-  // first Cached neighbours' w and x_j - o from what the first walk kept (no
-  // loads of their positions, no divisions).
+  // Walks again like revisit() but passes f(j, x_j - x_i, w), the walk's
+  // own offsets, taking the first Cached neighbours' w and offsets from what
+  // the first walk kept (no loads of their positions, no divisions).
   template <bool InverseSquare, int Cached, class F>
   KOKKOS_FORCEINLINE_FUNCTION void revisit_cached(const double (&w_of)[Cached], const Vec<D> (&d_of)[Cached],
-                                                  const Vec<D>& o, F&& f) const {
+                                                  F&& f) const {
     int n = 0;
     for (int k = begin; k < end; ++k) {
       const int j = indices(k);
@@ -90,8 +90,8 @@ struct UnscaledNeighborhood {
       if (n < Cached) {
         f(j, d_of[n], w_of[n]);
       } else {
-        const Vec<D> xj = load_point<D>(sx, j);
-        f(j, xj - o, InverseSquare ? 1.0 / norm2(xj - xi) : 1.0);
+        const Vec<D> d = load_point<D>(sx, j) - xi;
+        f(j, d, InverseSquare ? 1.0 / norm2(d) : 1.0);
       }
       ++n;
     }
@@ -370,7 +370,7 @@ KOKKOS_FORCEINLINE_FUNCTION bool divergence_unscaled(const Hood& h, const Source
   // tensors, so they would be reloaded and the sum kept in memory.
   Vec<D> sum = Vec<D>::zero();
   const DivergenceTerm<D, NC, SourceF> add{sigma, inv.P, es * s, es * W, ws, ref, sum};
-  h.template revisit_cached<InverseSquare>(w_of, d_of, h.xi, add);
+  h.template revisit_cached<InverseSquare>(w_of, d_of, add);
   sum *= inv.inv_det;
   sum *= inv_ell;
   const bool finite = all_finite(sum);
