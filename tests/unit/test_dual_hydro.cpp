@@ -2,9 +2,11 @@
 // a uniformly translating cold block stays rigid (Galilean invariance of
 // every kernel in the chain), a homogeneous compression gives the exact
 // density and energy rates in the interior, and a rigid rotation has no
-// compression, no heating and no viscosity; the planar Noh problem on the
-// 2-D lattice with symmetry planes stays one-dimensional near the planes and has the shock
-// speed and plateau density of the exact solution (METHOD 8.2).
+// compression, no heating and no viscosity; a stiff hourglass damping
+// shortens the step instead of making the pattern grow; the planar Noh
+// problem on the 2-D lattice with symmetry planes stays one-dimensional near
+// the planes and has the shock speed and plateau density of the exact
+// solution (METHOD 8.2).
 #include <hullpoint/kernels/dual_hydro_step.hpp>
 #include <hullpoint/kernels/materials/ideal_gas.hpp>
 #include <hullpoint/kernels/problems/noh_setup.hpp>
@@ -179,6 +181,60 @@ TEMPLATE_LIST_TEST_CASE("dual hydro: a rigid rotation neither compresses nor hea
 // outer face, not a symmetry plane) differ from the interior ones for the
 // non-linear shock profile, and that perturbation reaches the bottom rows at
 // the 1e-4..1e-3 level by t = 3.
+TEMPLATE_LIST_TEST_CASE("dual hydro: a stiff hourglass damping shortens the step and the pattern decays", "[hydro]",
+                        Backends) {
+  // Warm gas at rest with a checkerboard on u_x. With hourglass_linear = 20
+  // the damping's rate is about 20 c / l, so at the (V9) step nu dt is about
+  // 16: Heun's predictor-corrector would multiply the pattern by about 100
+  // per step. At the damping's own step it decays, by at most 1 - 1.6 +
+  // 1.6^2 / 2 = 0.68 per step where the rate is largest.
+  using Space = TestType;
+  const int n = 8;
+  const double h = 1.0, u0[2] = {0.0, 0.0}, G[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, amplitude = 1e-3;
+  auto y = staggered_block<Space>(n, h, u0, G, 1.0, 1.0);
+  auto vu = hullpoint::test::to_host(y.velocity.u);
+  auto mv = hullpoint::test::to_host(y.velocity.mass);
+  auto checker = [&](int v) { return ((v / n + v % n) % 2 ? 1.0 : -1.0); };
+  for (int v = 0; v < n * n; ++v) {
+    vu(v, 0) = amplitude * checker(v);
+    mv(v) = h * h;  // rho0 h^2
+  }
+  Kokkos::deep_copy(y.velocity.u, vu);
+  Kokkos::deep_copy(y.velocity.mass, mv);
+  // The pattern's amplitude over the velocity points two cells or more
+  // inside the free surface, which the block's expansion has not reached.
+  auto interior_amplitude = [&] {
+    const auto u = hullpoint::test::to_host(y.velocity.u);
+    double sum = 0.0;
+    int count = 0;
+    for (int v = 0; v < n * n; ++v)
+      if (interior(v / n, v % n, 1.5, n - 2.5)) {
+        sum += u(v, 0) * checker(v);
+        ++count;
+      }
+    return sum / count;
+  };
+  DualHydroParams params;
+  params.hourglass.linear = 20.0;
+  hullpoint::initialize_dual_neighbors(Space(), y, params, h);
+  hullpoint::DualHydroStepper<Planar2D, Material<IdealGas>, Space> stepper(Space(), y, Material<IdealGas>{IdealGas{}},
+                                                                          params);
+  const double c = std::sqrt(5.0 / 3.0 * (2.0 / 3.0) * 1.0), l = h / std::sqrt(2.0);
+  double before = interior_amplitude();
+  REQUIRE(before == Approx(amplitude));
+  for (int k = 0; k < 3; ++k) {
+    const double dt = stepper.step(y, 100.0);
+    INFO("step " << k + 1 << ", dt " << dt);
+    // Interior points have four equal neighbours: nu = 20 c / l exactly;
+    // points next to the surface are damped harder.
+    CHECK(dt <= 2.0 * params.cfl * l / (20.0 * c) * (1.0 + 1e-12));
+    const double after = interior_amplitude();
+    CHECK(after > 0.0);
+    CHECK(after < 0.7 * before);
+    before = after;
+  }
+}
+
 TEMPLATE_LIST_TEST_CASE("dual hydro: planar Noh stays planar with the exact shock speed and plateau", "[hydro]",
                         Backends) {
   using Space = TestType;

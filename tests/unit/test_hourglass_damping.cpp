@@ -3,13 +3,17 @@
 // velocity points around it: a linear velocity field feels no force and
 // makes no heat; the checkerboard (hourglass) pattern on top of it is
 // damped, with no net momentum and with the work of the forces equal to the
-// heat given to the stress points.
+// heat given to the stress points; on the exact lattice, where the fits do
+// not see the pattern at all, the damping's step limit is 2 / (its decay
+// rate) at every velocity point.
 #include <hullpoint/kernels/detail/hourglass_damping.hpp>
+#include <hullpoint/kernels/detail/state_checks.hpp>
 #include <hullpoint/kernels/mls_gradient.hpp>
 
 #include <backends.hpp>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -27,12 +31,13 @@ struct Lattice {
   int nv() const { return static_cast<int>(mv.size()); }
 };
 
-// n^dim cells of side h, jittered; stress points at the interior nodes.
-Lattice cell_lattice(int dim, int n, double h, unsigned seed) {
+// n^dim cells of side h, jittered by up to jitter_fraction h; stress points
+// at the interior nodes.
+Lattice cell_lattice(int dim, int n, double h, unsigned seed, double jitter_fraction = 0.05) {
   Lattice l;
   l.dim = dim;
   std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> jitter(-0.05 * h, 0.05 * h), mass(0.5, 2.0);
+  std::uniform_real_distribution<double> jitter(-jitter_fraction * h, jitter_fraction * h), mass(0.5, 2.0);
   const int cells = dim == 2 ? n * n : n * n * n;
   auto cell_id = [&](int i, int j, int k) { return (i * n + j) * (dim == 3 ? n : 1) + (dim == 3 ? k : 0); };
   for (int id = 0; id < cells; ++id) {
@@ -58,6 +63,8 @@ Lattice cell_lattice(int dim, int n, double h, unsigned seed) {
 
 struct Result {
   std::vector<double> acc, heat;  // (nv, dim), (ns)
+  std::vector<double> step;       // (nv): each velocity point's stable step of the damping at cfl 1
+  double least_step = 0.0;        // their minimum, as the stepper takes it
 };
 
 template <class Geometry, class Space>
@@ -88,30 +95,52 @@ Result damp(const Lattice& l, const std::vector<double>& vu, const HourglassPara
   hp::detail::HourglassWork<Mem> w;
   hp::detail::hourglass_forces<D>(space, sx, us, L, c, ms, m, mls, hg, w);
   hp::detail::add_entry_acceleration<D>(space, m, transpose, w.edge_force, mv, acc);
+  const auto limit = hp::detail::hourglass_step_limit(transpose, w, mv, 1.0);
+  hp::ScalarView<Mem> step("step", l.nv());
+  Kokkos::parallel_for(
+      "step", Kokkos::RangePolicy<Space>(space, 0, l.nv()), KOKKOS_LAMBDA(int v) {
+        double dt = hp::unlimited_time_step;
+        limit(v, dt);
+        step(v) = dt;
+      });
   const auto acc_h = t::to_host(acc);
   const auto heat_h = t::to_host(w.heat);
+  const auto step_h = t::to_host(step);
   Result r;
-  for (int v = 0; v < l.nv(); ++v)
+  for (int v = 0; v < l.nv(); ++v) {
     for (int a = 0; a < D; ++a) r.acc.push_back(acc_h(v, a));
+    r.step.push_back(step_h(v));
+  }
   for (int i = 0; i < l.ns(); ++i) r.heat.push_back(heat_h(i));
+  r.least_step = hp::detail::least_limit(space, l.nv(), limit, hp::unlimited_time_step);
   return r;
+}
+
+// The checkerboard (hourglass) pattern of the cells of side h.
+std::vector<double> hourglass_pattern(const Lattice& l, double h) {
+  const int D = l.dim;
+  std::vector<double> pattern(l.vx.size());
+  for (int v = 0; v < l.nv(); ++v) {
+    int parity = 0;
+    for (int a = 0; a < D; ++a) parity += static_cast<int>(std::floor(l.vx[v * D + a] / h));
+    for (int a = 0; a < D; ++a) pattern[v * D + a] = (a == 0 ? 0.05 : 0.02) * (parity % 2 ? 1.0 : -1.0);
+  }
+  return pattern;
 }
 
 template <class Geometry, class Space>
 void check_damping() {
   constexpr int D = Geometry::dim;
-  const Lattice l = cell_lattice(D, D == 2 ? 6 : 4, 0.5, 7u);
-  const double u0[3] = {0.3, -0.2, 0.1}, G[3][3] = {{-0.4, 0.2, 0.1}, {0.3, 0.5, -0.2}, {0.1, -0.3, 0.2}};
-  std::vector<double> linear(l.vx.size()), pattern(l.vx.size());
   const double h = 0.5;
+  const Lattice l = cell_lattice(D, D == 2 ? 6 : 4, h, 7u);
+  const double u0[3] = {0.3, -0.2, 0.1}, G[3][3] = {{-0.4, 0.2, 0.1}, {0.3, 0.5, -0.2}, {0.1, -0.3, 0.2}};
+  std::vector<double> linear(l.vx.size());
+  const std::vector<double> pattern = hourglass_pattern(l, h);
   for (int v = 0; v < l.nv(); ++v) {
-    int parity = 0;
-    for (int a = 0; a < D; ++a) parity += static_cast<int>(std::floor(l.vx[v * D + a] / h));
     for (int a = 0; a < D; ++a) {
       double ua = u0[a];
       for (int b = 0; b < D; ++b) ua += G[a][b] * l.vx[v * D + b];
       linear[v * D + a] = ua;
-      pattern[v * D + a] = (a == 0 ? 0.05 : 0.02) * (parity % 2 ? 1.0 : -1.0);
     }
   }
   HourglassParams hg;
@@ -144,6 +173,29 @@ void check_damping() {
     CHECK(along < 0.0);                                   // it opposes the pattern
     CHECK(heat > 0.0);
     CHECK(std::abs(work + heat) < 1e-10 * heat);          // the work done is the heat given
+  }
+  SECTION("the step limit is 2 / the pattern's decay rate where the fits do not see it") {
+    // On the exact lattice the pattern is orthogonal to every fit's basis,
+    // so each velocity point's acceleration is -nu_v times its velocity.
+    const Lattice exact = cell_lattice(D, D == 2 ? 6 : 4, h, 7u, 0.0);
+    const std::vector<double> p = hourglass_pattern(exact, h);
+    const Result r = damp<Geometry, Space>(exact, p, hg);
+    double least = hullpoint::unlimited_time_step;
+    for (int v = 0; v < exact.nv(); ++v) {
+      INFO("velocity point " << v);
+      double ap = 0.0, pp = 0.0, residual = 0.0;
+      for (int a = 0; a < D; ++a) {
+        ap += r.acc[v * D + a] * p[v * D + a];
+        pp += p[v * D + a] * p[v * D + a];
+      }
+      const double nu = -ap / pp;
+      for (int a = 0; a < D; ++a) residual += std::abs(r.acc[v * D + a] + nu * p[v * D + a]);
+      CHECK(residual <= 1e-12 * nu * std::sqrt(pp));
+      REQUIRE(nu > 0.0);
+      CHECK(r.step[v] == Approx(2.0 / nu).epsilon(1e-12));
+      least = std::min(least, r.step[v]);
+    }
+    CHECK(r.least_step == least);
   }
   SECTION("off when both coefficients are zero") {
     std::vector<double> u(linear);

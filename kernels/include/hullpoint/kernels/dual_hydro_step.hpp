@@ -160,7 +160,7 @@ class DualHydroStepper {
     const auto material = material_;
     const auto rho = s.rho, p = s.p, c = s.c;
     // Hourglass damping from the residuals of the fits of 1.-2.
-    const bool hourglass = params_.hourglass.linear > 0.0 || params_.hourglass.quadratic > 0.0;
+    const bool hourglass = hourglass_on();
     const bool compatible = params_.stress_force == StressForce::compatible;
     if (hourglass || compatible) detail::build_mirror_transpose(space_, mirrors_, transpose_);
     if (hourglass) {
@@ -318,19 +318,35 @@ class DualHydroStepper {
     equation_of_state(y.stress);
   }
 
-  // (V9) at the start state, capped in growth and clipped to t_end; call
-  // right after evaluate_rates of that state (it reuses u_s and the mirrors).
+  // (V9) and the hourglass damping's stable step at the start state, capped
+  // in growth and clipped to t_end; call right after evaluate_rates of that
+  // state (it reuses u_s, the mirrors and the damping's coefficients).
   double time_step(const State& y, double t_end, const std::string& at) const {
-    double dt = viscous_time_step<Geometry>(space_, y.stress.x, u_s_, y.stress.c, mirrors_.x, mirrors_.u,
-                                            mirrors_.list, params_.viscosity, params_.cfl);
-    dt = std::min(dt, params_.dt_max);
+    const double dt_v9 = viscous_time_step<Geometry>(space_, y.stress.x, u_s_, y.stress.c, mirrors_.x, mirrors_.u,
+                                                     mirrors_.list, params_.viscosity, params_.cfl);
+    const double dt_hg = hourglass_on() ? detail::least_limit(space_, y.velocity.size(), hourglass_limit(y),
+                                                              unlimited_time_step)
+                                        : unlimited_time_step;
+    double dt = std::min({dt_v9, dt_hg, params_.dt_max});
     if (y.dt_last > 0.0) dt = std::min(dt, params_.growth_cap * y.dt_last);
     const double left = t_end - y.t;
-    if (!(dt >= params_.dt_floor) && !(left < params_.dt_floor))
+    if (!(dt >= params_.dt_floor) && !(left < params_.dt_floor)) {
+      const std::string who =
+          dt_hg < dt_v9 ? "the hourglass damping at velocity point " +
+                              std::to_string(detail::smallest_limit_point(space_, y.velocity.size(), hourglass_limit(y),
+                                                                          unlimited_time_step))
+                        : "stress point " + std::to_string(time_step_limiter(y));
       throw Error(at + ": time step " + detail::short_number(dt) + " us fell below the floor " +
-                  detail::short_number(params_.dt_floor) + " us (dt_floor); stress point " +
-                  std::to_string(time_step_limiter(y)) + " sets it");
+                  detail::short_number(params_.dt_floor) + " us (dt_floor); " + who + " sets it");
+    }
     return std::min(dt, left);
+  }
+
+  bool hourglass_on() const { return params_.hourglass.linear > 0.0 || params_.hourglass.quadratic > 0.0; }
+
+  // The damping's own step per velocity point (detail::HourglassStepLimit).
+  auto hourglass_limit(const State& y) const {
+    return detail::hourglass_step_limit(transpose_, hg_, y.velocity.mass, params_.cfl);
   }
 
   // The stress point whose own (V9) limit is the step of time_step (the

@@ -19,6 +19,10 @@
 // augmented stress -> velocity list (mirror_transpose.hpp's
 // add_entry_acceleration with edge_force), in a fixed order, so the result
 // does not depend on the thread count.
+//
+// The damping is explicit, so it has a stable step of its own
+// (HourglassStepLimit), which the stepper takes beside (V9): a large
+// coefficient shortens the step instead of making the pattern grow.
 
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/neighbor_list.hpp>
@@ -35,7 +39,7 @@ namespace hullpoint::detail {
 template <class Mem>
 struct HourglassWork {
   VectorView<Mem> edge_force;   // per entry of the augmented list, (nnz, dim)
-  ScalarView<Mem> edge_weight;  // the fit's weight of each entry, normalised in pass 2
+  ScalarView<Mem> edge_damping;  // per entry: the fit's weight in pass 1, then m_s nu_s w^ (F = -that r)
   ScalarView<Mem> heat;         // per stress point: the work rate given as heat
 };
 
@@ -50,12 +54,13 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
   if (w.edge_force.extent(0) != static_cast<std::size_t>(nnz)) {
     w.edge_force = VectorView<Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, l + "::edge_force"), nnz,
                                    m.x.extent(1));
-    w.edge_weight = ScalarView<Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, l + "::edge_weight"), nnz);
+    w.edge_damping =
+        ScalarView<Mem>(Kokkos::view_alloc(space, Kokkos::WithoutInitializing, l + "::edge_damping"), nnz);
   }
   if (w.heat.extent(0) != static_cast<std::size_t>(n_s)) w.heat = ScalarView<Mem>(l + "::heat", n_s);
   const auto off = m.list.offsets, idx = m.list.indices;
   const auto vx = m.x, vu = m.u, force = w.edge_force;
-  const auto heat = w.heat, weight = w.edge_weight;
+  const auto heat = w.heat, weight = w.edge_damping;
   const double tol2 = mls.coincident_tolerance * mls.coincident_tolerance;
   Kokkos::parallel_for(
       "hullpoint::dual_hydro::hourglass::forces", Kokkos::RangePolicy<ExecSpace>(space, 0, m.list.size()),
@@ -96,11 +101,41 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
           nu = (hg.linear * c(s) + hg.quadratic * math::sqrt(res2)) / ell;
         }
         // Pass 2: F = -m nu w^ r, with the weights of pass 1.
-        const double scale = w_sum > 0.0 ? -ms(s) * nu / w_sum : 0.0;
-        for (int k = off(s); k < off(s + 1); ++k)
-          for (int a = 0; a < Dim; ++a) force(k, a) *= scale * weight(k);
+        const double coefficient = w_sum > 0.0 ? ms(s) * nu / w_sum : 0.0;
+        for (int k = off(s); k < off(s + 1); ++k) {
+          weight(k) *= coefficient;
+          for (int a = 0; a < Dim; ++a) force(k, a) *= -weight(k);
+        }
         heat(s) = nu * res2;  // per unit mass of s
       });
+}
+
+// The stable step of the damping at each velocity point j, for
+// smallest_limit_point and a Min reduction: Heun's predictor-corrector damps
+// du/dt = -nu u only while nu dt <= 2, and j's rate nu_j is the sum of its
+// entries' m_s nu_s w^ over m_j. That rate is exact for the hourglass
+// pattern, which the fits do not see (its residual is the pattern itself);
+// other patterns leave smaller residuals and decay more slowly. cfl keeps
+// the margin that (V9) keeps: dt_j = 2 cfl / nu_j. Reads the work of the
+// last hourglass_forces.
+template <class Mem, class MV>
+struct HourglassStepLimit {
+  Kokkos::View<int*, Mem> t_off, t_entry;
+  ScalarView<Mem> damping;
+  MV mv;
+  double cfl;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int j, double& dt) const {
+    double mass_rate = 0.0;  // m_j nu_j
+    for (int p = t_off(j); p < t_off(j + 1); ++p) mass_rate += damping(t_entry(p));
+    if (mass_rate > 0.0 && mv(j) > 0.0) dt = math::min(dt, 2.0 * cfl * mv(j) / mass_rate);
+  }
+};
+
+template <class Mem, class MV>
+HourglassStepLimit<Mem, MV> hourglass_step_limit(const MirrorTranspose<Mem>& t, const HourglassWork<Mem>& w,
+                                                 const MV& mv, double cfl) {
+  return HourglassStepLimit<Mem, MV>{t.t_off, t.t_entry, w.edge_damping, mv, cfl};
 }
 
 }  // namespace hullpoint::detail

@@ -133,20 +133,29 @@ void require_inside_domain(const ExecSpace& space, const State& y, std::uint32_t
   require_inside_planes(space, y.stress.x, planes, tol, at, "stress point");
 }
 
-// The smallest index of the points whose own limit(i, dt) is the smallest:
-// the particle behind a collapsing time step. limit(i, dt) lowers dt to the
-// point's limit (ViscousTimeStepKernel); points without one keep `none`.
+// The smallest of the points' own limits: limit(i, dt) lowers dt to point
+// i's limit (ViscousTimeStepKernel, HourglassStepLimit); points without one
+// keep `none`, which is also the result for no points.
 template <class ExecSpace, class Limit>
-int smallest_limit_point(const ExecSpace& space, int n, const Limit& limit, double none) {
+double least_limit(const ExecSpace& space, int n, const Limit& limit, double none) {
   double least = none;
+  if (n == 0) return least;
   Kokkos::parallel_reduce(
-      "hullpoint::smallest_limit", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
+      "hullpoint::least_limit", Kokkos::RangePolicy<ExecSpace>(space, 0, n),
       KOKKOS_LAMBDA(int k, double& m) {
         double dt = none;
         limit(k, dt);
         m = math::min(m, dt);
       },
       Kokkos::Min<double>(least));
+  return least;
+}
+
+// The smallest index of the points whose own limit is the least: the
+// particle behind a collapsing time step.
+template <class ExecSpace, class Limit>
+int smallest_limit_point(const ExecSpace& space, int n, const Limit& limit, double none) {
+  const double least = least_limit(space, n, limit, none);
   return first_bad(space, n, KOKKOS_LAMBDA(int k) {
     double dt = none;
     limit(k, dt);
