@@ -18,18 +18,6 @@
 
 namespace {
 
-// Moves the points off the symmetry planes by up to `amount` spacings per axis.
-template <class X, class Flags>
-void jitter(const X& x, const Flags& flags, long salt, double amount) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
-  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), flags);
-  for (std::size_t i = 0; i < h.extent(0); ++i)
-    for (std::size_t a = 0; a < h.extent(1); ++a)
-      if (!(f(i) & hullpoint::flags::symmetry(static_cast<int>(a))))
-        h(i, a) += amount * hullpoint::bench::hash_unit(salt + static_cast<long>(i), static_cast<int>(a));
-  Kokkos::deep_copy(x, h);
-}
-
 template <class Geometry>
 void candidate_walk(benchmark::State& state, int cells) {
   using Space = Kokkos::DefaultExecutionSpace;
@@ -45,8 +33,8 @@ void candidate_walk(benchmark::State& state, int cells) {
     y.stress = init.stress;
     y.velocity = init.velocity;
   }
-  jitter(y.stress.x, y.stress.flags, 0, 0.2);
-  jitter(y.velocity.x, y.velocity.flags, 1L << 40, 0.2);
+  hullpoint::bench::jitter(y.stress.x, y.stress.flags, 0, 0.2);
+  hullpoint::bench::jitter(y.velocity.x, y.velocity.flags, 1L << 40, 0.2);
   hullpoint::DualHydroParams params;
   for (int a = 0; a < Geometry::dim; ++a) params.symmetry_planes |= hullpoint::flags::symmetry(a);
   try {

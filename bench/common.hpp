@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Kokkos_Core.hpp>
+#include <hullpoint/core/particle_flags.hpp>
 
 #include <chrono>
 #include <cstdint>
@@ -26,6 +27,19 @@ inline double hash_unit(long i, int a) {
 }
 
 inline long problem_size(long full, long tiny = 256) { return smoke() ? tiny : full; }
+
+// Moves each point by up to `amount` per axis, except along the axes of the
+// symmetry planes it lies on (flags::symmetry), so it stays on them.
+template <class X, class Flags>
+void jitter(const X& x, const Flags& flags, long salt, double amount) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), x);
+  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), flags);
+  for (std::size_t i = 0; i < h.extent(0); ++i)
+    for (std::size_t a = 0; a < h.extent(1); ++a)
+      if (!(f(i) & hullpoint::flags::symmetry(static_cast<int>(a))))
+        h(i, a) += amount * hash_unit(salt + static_cast<long>(i), static_cast<int>(a));
+  Kokkos::deep_copy(x, h);
+}
 
 // Times one call of f between fences (UseManualTime), so asynchronous device
 // work is measured, not its launch.

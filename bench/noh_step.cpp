@@ -1,6 +1,8 @@
 // One full DualHydroStepper step (neighbour refresh, both predictor-corrector
-// stages, time step, state checks) on the Noh implosion (METHOD.md 8.2), as
-// apps/noh sets it up: symmetry planes x_a = 0, a1 = 0.75, a2 = 4, cfl 0.8.
+// stages, time step, state checks) on the Noh implosion (METHOD.md 8.2), with
+// the scheme of apps/noh/noh-rz.toml and noh-sph-3d.toml: symmetry planes
+// x_a = 0, a1 = 0.75, a2 = 4, the Q2 limiter, the hoop viscosity in rz,
+// affine free-surface fits in 3D, hourglass damping 1, cfl 0.8.
 //
 // noh_step/rz/N and noh_step/3d/N, N ~ the number of stress plus velocity
 // points: (n + 1)^dim stress and n^dim velocity points for n cells per axis
@@ -13,8 +15,11 @@
 // state (with its first neighbour lists) is kept and copied back before each
 // timed step, outside the timed region. So the figure does not drift as the
 // implosion evolves, and it stays measurable where a run fails a few steps
-// in (the 3D octant does at present, on its outer faces). The first step
-// differs from later ones only in having no growth cap on dt.
+// in. The lattice is jittered by up to kJitter spacings per axis (points
+// stay on their symmetry planes): on the exact lattice the hull meets
+// distance ties that no later step has, and the step would cost what no
+// run's step costs. The first step differs from later ones only in having
+// no growth cap on dt.
 
 #include "common.hpp"
 
@@ -28,6 +33,8 @@
 #include <string>
 
 namespace {
+
+constexpr double kJitter = 0.05;
 
 // Cells per axis whose (n + 1)^dim + n^dim points come nearest to target.
 int cells_for(long target, int dim) {
@@ -91,6 +98,10 @@ void noh_step(benchmark::State& state, long target_points) {
   hullpoint::DualHydroParams params;
   params.viscosity.a1 = 0.75;
   params.viscosity.a2 = 4.0;
+  params.viscosity.q2_limiter = true;
+  params.viscosity.hoop_q1 = params.viscosity.hoop_q2 = Geometry::axisymmetric;
+  params.free_surface_affine = Geometry::dim == 3;
+  params.hourglass.linear = 1.0;
   params.cfl = 0.8;
   for (int a = 0; a < Geometry::dim; ++a) params.symmetry_planes |= hullpoint::flags::symmetry(a);
 
@@ -100,6 +111,8 @@ void noh_step(benchmark::State& state, long target_points) {
     y.stress = init.stress;
     y.velocity = init.velocity;
   }
+  hullpoint::bench::jitter(y.stress.x, y.stress.flags, 0, kJitter * setup.spacing);
+  hullpoint::bench::jitter(y.velocity.x, y.velocity.flags, 1L << 40, kJitter * setup.spacing);
   const double particles = static_cast<double>(y.stress.size()) + y.velocity.size();
   const double t_end = 1e30;  // never reached: every step is a full one
   try {
