@@ -60,7 +60,7 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
   if (w.heat.extent(0) != static_cast<std::size_t>(n_s)) w.heat = ScalarView<Mem>(l + "::heat", n_s);
   const auto off = m.list.offsets, idx = m.list.indices;
   const auto vx = m.x, vu = m.u, force = w.edge_force;
-  const auto heat = w.heat, weight = w.edge_damping;
+  const auto heat = w.heat, damping = w.edge_damping;
   const double tol2 = mls.coincident_tolerance * mls.coincident_tolerance;
   Kokkos::parallel_for(
       "hullpoint::dual_hydro::hourglass::forces", Kokkos::RangePolicy<ExecSpace>(space, 0, m.list.size()),
@@ -89,7 +89,7 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
             rr += r[a] * r[a];
             force(k, a) = r[a];  // the residual, scaled in pass 2
           }
-          weight(k) = wk;
+          damping(k) = wk;  // the weight until pass 2
           w_sum += wk;
           res2 += wk * rr;
         }
@@ -103,8 +103,8 @@ void hourglass_forces(const ExecSpace& space, const SX& sx, const US& us, const 
         // Pass 2: F = -m nu w^ r, with the weights of pass 1.
         const double coefficient = w_sum > 0.0 ? ms(s) * nu / w_sum : 0.0;
         for (int k = off(s); k < off(s + 1); ++k) {
-          weight(k) *= coefficient;
-          for (int a = 0; a < Dim; ++a) force(k, a) *= -weight(k);
+          damping(k) *= coefficient;
+          for (int a = 0; a < Dim; ++a) force(k, a) *= -damping(k);
         }
         heat(s) = nu * res2;  // per unit mass of s
       });
