@@ -20,6 +20,22 @@ foreach(_backend IN LISTS HULLPOINT_BACKENDS)
   endif()
 endforeach()
 
+# OpenMP threads of each threaded test: the OpenMP entries of the kernel
+# tests and the app runs. ctest -j N counts such a test as that many
+# processors (PROCESSORS), so it runs N / HULLPOINT_TEST_THREADS of them at
+# once instead of N tests that each start a thread per core.
+set(HULLPOINT_TEST_THREADS 2 CACHE STRING "OpenMP threads of each threaded test (its ctest PROCESSORS)")
+if(NOT HULLPOINT_TEST_THREADS MATCHES "^[1-9][0-9]*$")
+  message(FATAL_ERROR "HULLPOINT_TEST_THREADS must be a positive integer, not '${HULLPOINT_TEST_THREADS}'")
+endif()
+set(_threaded_test_properties PROCESSORS ${HULLPOINT_TEST_THREADS} ENVIRONMENT OMP_NUM_THREADS=${HULLPOINT_TEST_THREADS})
+
+# hullpoint_threaded_tests(TEST ...): the same for tests added with add_test.
+function(hullpoint_threaded_tests)
+  set_tests_properties(${ARGN} PROPERTIES PROCESSORS ${HULLPOINT_TEST_THREADS})
+  set_property(TEST ${ARGN} APPEND PROPERTY ENVIRONMENT OMP_NUM_THREADS=${HULLPOINT_TEST_THREADS})
+endfunction()
+
 # hullpoint_add_test(NAME SOURCES ... [LIBS ...] [HOST_ONLY])
 # Kernel tests are TEMPLATE_LIST_TEST_CASEs over Backends; each instance
 # becomes one ctest entry named "<NAME>: <case> - Backends - <k> [<BACKEND>]".
@@ -43,8 +59,12 @@ function(hullpoint_add_test name)
   else()
     set(_index 0)
     foreach(_backend IN LISTS _test_backends)
+      set(_properties LABELS unit)
+      if(_backend STREQUAL "OPENMP")
+        list(APPEND _properties ${_threaded_test_properties})
+      endif()
       catch_discover_tests(${name} TEST_SPEC "*- ${_index}" TEST_PREFIX "${name}: "
-                           TEST_SUFFIX " [${_backend}]" PROPERTIES LABELS unit)
+                           TEST_SUFFIX " [${_backend}]" PROPERTIES ${_properties})
       math(EXPR _index "${_index} + 1")
     endforeach()
   endif()

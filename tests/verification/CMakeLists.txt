@@ -68,6 +68,7 @@ if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
   endif()
   # The short restart run is the app run of the sanitizer job (ctest -L smoke).
   set_tests_properties(noh_app_restart PROPERTIES LABELS smoke)
+  hullpoint_threaded_tests(noh_app_cylindrical noh_app_refinement noh_app_spherical_3d noh_app_restart)
 endif()
 # Issue 9: hullpoint-noh killed at several moments, every file it left
 # checked (crash_safe_output); the apps' results with 1 and 2 threads and
@@ -79,10 +80,12 @@ if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
   add_test(NAME determinism_noh_threads COMMAND /usr/bin/python3 ${_v}/check_determinism.py noh_threads
                                         $<TARGET_FILE:hullpoint-noh> ${_v}/noh-rz-small.toml ${CMAKE_CURRENT_BINARY_DIR}/determinism_noh)
   set_tests_properties(crash_safe_output PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  set_tests_properties(determinism_noh_threads PROPERTIES PROCESSORS 2)  # it sets 1 and 2 threads itself
 endif()
 if(HULLPOINT_ENABLE_APPS AND NOT HULLPOINT_HAS_CUDA)
   add_test(NAME determinism_neighbors COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.py neighbors
                                       $<TARGET_FILE:hullpoint-neighbors> ${CMAKE_CURRENT_BINARY_DIR}/determinism_neighbors)
+  set_tests_properties(determinism_neighbors PROPERTIES PROCESSORS 2)  # as determinism_noh_threads
 endif()
 # bench/plot_bench.py: its ratios from a crafted file, its table and figure
 # from a smoke run of hullpoint-bench, its refusal of a broken file.
@@ -91,4 +94,5 @@ if(HULLPOINT_ENABLE_BENCH AND NOT HULLPOINT_HAS_CUDA)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_plot.py $<TARGET_FILE:hullpoint-bench>
             ${PROJECT_SOURCE_DIR}/bench/plot_bench.py ${CMAKE_CURRENT_BINARY_DIR}/bench_plot)
   set_tests_properties(bench_plot PROPERTIES SKIP_RETURN_CODE 77)
+  hullpoint_threaded_tests(bench_plot)
 endif()

@@ -25,4 +25,5 @@ endif()
 foreach(_case IN LISTS _cases)
   add_test(NAME app_neighbors.${_case}
            COMMAND ${HULLPOINT_PYTHON3} ${_script} $<TARGET_FILE:hullpoint-neighbors> ${_case})
+  hullpoint_threaded_tests(app_neighbors.${_case})
 endforeach()
