@@ -331,11 +331,9 @@ class DualHydroStepper {
     if (y.dt_last > 0.0) dt = std::min(dt, params_.growth_cap * y.dt_last);
     const double left = t_end - y.t;
     if (!(dt >= params_.dt_floor) && !(left < params_.dt_floor)) {
-      const std::string who =
-          dt_hg < dt_v9 ? "the hourglass damping at velocity point " +
-                              std::to_string(detail::smallest_limit_point(space_, y.velocity.size(), hourglass_limit(y),
-                                                                          unlimited_time_step))
-                        : "stress point " + std::to_string(time_step_limiter(y));
+      const std::string who = dt_hg < dt_v9
+                                  ? "the hourglass damping at velocity point " + std::to_string(hourglass_limiter(y))
+                                  : "stress point " + std::to_string(time_step_limiter(y));
       throw Error(at + ": time step " + detail::short_number(dt) + " us fell below the floor " +
                   detail::short_number(params_.dt_floor) + " us (dt_floor); " + who + " sets it");
     }
@@ -358,6 +356,12 @@ class DualHydroStepper {
               params_.viscosity.a2, params_.viscosity.switch_tolerance * params_.viscosity.switch_tolerance,
               params_.cfl};
     return detail::smallest_limit_point(space_, y.stress.size(), limit, unlimited_time_step);
+  }
+
+  // The velocity point whose own hourglass limit is the least; same
+  // preconditions.
+  int hourglass_limiter(const State& y) const {
+    return detail::smallest_limit_point(space_, y.velocity.size(), hourglass_limit(y), unlimited_time_step);
   }
 
   // Predictor Y^n + dt R0, or corrector Y^n + dt/2 (R0 + R1), from the

@@ -32,6 +32,7 @@
 #include <hullpoint/core/kokkos_compat.hpp>
 #include <hullpoint/core/neighbor_list.hpp>
 #include <hullpoint/core/views.hpp>
+#include <hullpoint/kernels/detail/state_checks.hpp>
 #include <hullpoint/kernels/detail/viscosity_inputs.hpp>
 #include <hullpoint/kernels/detail/viscous_time_step_impl.hpp>
 #include <hullpoint/kernels/viscosity_params.hpp>
@@ -61,15 +62,12 @@ double viscous_time_step(const ExecSpace& space, const SX& stress_x, const SU& s
   detail::check_point_sets<Geometry::dim>(stress_x, stress_u, vel_x, vel_u, stress_to_vel, what);
   const int ns = static_cast<int>(stress_x.extent(0));
   detail::require_extents(sound_speed, static_cast<std::size_t>(ns), 1, what, "sound_speed");
-  double dt = unlimited_time_step;
-  if (ns == 0) return dt;
   const double tol = params.switch_tolerance;
-  Kokkos::parallel_reduce(
-      "hullpoint::viscous_time_step", Kokkos::RangePolicy<ExecSpace>(space, 0, ns),
-      detail::ViscousTimeStepKernel<Geometry, SX, SU, C, VX, VU, Mem>{
-          stress_x, stress_u, sound_speed, vel_x, vel_u, stress_to_vel, params.a1, params.a2, tol * tol, cfl},
-      Kokkos::Min<double>(dt));
-  return dt;
+  return detail::least_limit(space, ns,
+                             detail::ViscousTimeStepKernel<Geometry, SX, SU, C, VX, VU, Mem>{
+                                 stress_x, stress_u, sound_speed, vel_x, vel_u, stress_to_vel, params.a1, params.a2,
+                                 tol * tol, cfl},
+                             unlimited_time_step);
 }
 
 }  // namespace hullpoint
