@@ -390,6 +390,38 @@ void dissipation_compression() {
   }
 }
 
+// The rz hoop lengths on a cell thin in r (2 hr by 2 hz, hr < hz), under
+// radial compression u = (-eps r, w) (D_rr = D_tt = -eps, D_zz = 0): the
+// stress point at r_s has its 4 corners at (r_s +- hr, z +- hz). In-plane,
+// Q1_rr = a1 rho c eps G_rr with G = sum |x| n n^T = (4 / l) diag(hr^2, hz^2),
+// l = |(hr, hz)|, and Q2_rr = a2 rho eps^2 hr^2. The hoop lengths are the
+// mean principal values, g = 2 l and h^2 = (hr^2 + hz^2) / 2, capped at r_s
+// and r_s^2, floored at G_rr and hr^2: so beside the axis (r_s < hr) Q_tt
+// equals Q_rr, as on the axis, and far out the mean holds.
+template <class Space>
+void hoop_length_on_thin_cells(double r_s, double expected_g, double expected_h2) {
+  using Geometry = Axisymmetric2D;
+  const double hr = 0.04, hz = 0.1, eps = 0.9, w = -0.3, rho = 2.5, c = 0.3, a1 = 0.75, a2 = 4.0, z = 0.7;
+  PointSet ps;
+  std::vector<std::vector<double>> xv, uv;
+  for (double dr : {-hr, hr})
+    for (double dz : {-hz, hz}) {
+      xv.push_back({r_s + dr, z + dz});
+      uv.push_back({-eps * (r_s + dr), w});
+    }
+  add_point(ps, {r_s, z}, {-eps * r_s, w}, rho, c, xv, uv);
+  const double l = std::hypot(hr, hz), g_rr = 4.0 * hr * hr / l;
+  const double q1_rr = a1 * rho * c * eps * g_rr, q2_rr = a2 * rho * eps * eps * hr * hr;
+  ViscosityParams p = params(Q2Form::normalized, Q1Form::symmetrized);
+  p.hoop_q1 = p.hoop_q2 = true;
+  const auto q = compute_q<Geometry, Space>(ps, p, false);
+  const double tt = a1 * rho * c * eps * expected_g + a2 * rho * eps * eps * expected_h2;
+  const double tol = rel_tol * (q1_rr + q2_rr + tt);
+  CHECK(std::abs(component<Geometry>(q, false, 0, 0, 0) - (q1_rr + q2_rr)) <= tol);
+  CHECK(std::abs(component<Geometry>(q, false, 0, 0, -1) - tt) <= tol);
+  if (r_s < hr) CHECK(std::abs(component<Geometry>(q, false, 0, 0, -1) - (q1_rr + q2_rr)) <= tol);
+}
+
 // --- T-V5: Galilean boost ---------------------------------------------------
 
 template <class Geometry, class Space>
@@ -822,6 +854,16 @@ TEMPLATE_LIST_TEST_CASE("viscous dissipation is eps tr Q in uniform compression 
   SECTION("rz") { dissipation_compression<Axisymmetric2D, TestType>(); }
   SECTION("3d") { dissipation_compression<Cartesian3D, TestType>(); }
   SECTION("negative") { negative_dissipation<TestType>(); }
+}
+
+TEMPLATE_LIST_TEST_CASE("the rz hoop lengths are the mean in-plane ones, capped by r beside the axis and floored "
+                        "at the smallest, so Q_tt = Q_rr there on cells thin in r",
+                        "[kernels][viscosity]", Backends) {
+  const double hr = 0.04, hz = 0.1, l = std::hypot(hr, hz);
+  const double g_rr = 4.0 * hr * hr / l, g_mean = 2.0 * l, h2_rr = hr * hr, h2_mean = 0.5 * (hr * hr + hz * hz);
+  SECTION("beside the axis: the radial lengths") { hoop_length_on_thin_cells<TestType>(0.03, g_rr, h2_rr); }
+  SECTION("one cell out: g capped at r") { hoop_length_on_thin_cells<TestType>(0.1, 0.1, h2_mean); }
+  SECTION("far out: the means") { hoop_length_on_thin_cells<TestType>(5.0, g_mean, h2_mean); }
 }
 
 TEMPLATE_LIST_TEST_CASE("viscous time step matches V9 and the kinematic limit on lattices", "[kernels][viscosity]",

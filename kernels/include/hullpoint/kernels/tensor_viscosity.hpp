@@ -11,7 +11,9 @@
 //      (V5, the default), over every neighbour, no switch, no normalisation
 //   rz: Q is built from in-plane vectors, Q_tt = 0, unless hoop_q1 adds
 //      Q1_tt = -a1 rho c g u_r / r with g = tr(G) / 2 and hoop_q2 adds
-//      Q2_tt = a2 rho h^2 (u_r / r)^2 in hoop compression (h^2 = mean |x|^2 / 2);
+//      Q2_tt = a2 rho h^2 (u_r / r)^2 in hoop compression (h^2 = mean |x|^2 / 2),
+//      g at most r and h^2 at most r^2, but not below the smallest principal
+//      values of G and of the mean x x^T (the radial ones beside the axis);
 //      with either on, points on the axis (r <= 0) take Q_tt = Q_rr.
 //
 // Pairs with x_ij = 0 (coincident points) contribute nothing. A stress point

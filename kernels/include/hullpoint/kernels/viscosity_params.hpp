@@ -47,15 +47,19 @@ struct ViscosityParams {
   double velocity_floor = 1e-12;
   // Axisymmetric only: add the hoop term Q1_tt = -a1 rho c g D_tt (METHOD
   // 5.7) with D_tt = u_r / r of the stress point and g = tr(G) / 2,
-  // G = sum_j r_ij n_ij (x) n_ij (g = sqrt(2) Delta on the staggered square).
-  // Off by default: Q_tt = 0.
+  // G = sum_j r_ij n_ij (x) n_ij (g = sqrt(2) Delta on the staggered square),
+  // but g <= r, and g >= the smallest principal value of G: within g of the
+  // axis the hoop direction is alike to the radial one, whose spacing Q_rr
+  // sees (on an isotropic set g is unchanged). Off by default: Q_tt = 0.
   bool hoop_q1 = false;
   // Axisymmetric only: add Q2_tt = a2 rho h^2 D_tt^2 where D_tt < 0, with
   // h^2 = mean_j |x_ij|^2 / 2 (the in-plane (V2) diagonal under uniform
-  // compression: Delta^2 / 4 on the staggered square). Without a hoop Q the
-  // in-plane Q_rr meets Q_tt = 0 in the hoop term (Sigma_rr - Sigma_tt) / r
-  // of (M13), a force toward the axis that grows like 1 / r. With either
-  // hoop term on, a point on the axis takes Q_tt = Q_rr. Off by default.
+  // compression: Delta^2 / 4 on the staggered square), bounded like g: at
+  // most r^2, at least the smallest principal value of mean_j x_ij x_ij^T.
+  // Without a hoop Q the in-plane Q_rr meets Q_tt = 0 in the hoop term
+  // (Sigma_rr - Sigma_tt) / r of (M13), a force toward the axis that grows
+  // like 1 / r. With either hoop term on, a point on the axis takes
+  // Q_tt = Q_rr. Off by default.
   bool hoop_q2 = false;
   // Smoothness limiter on Q2 (METHOD 5.4: Q should vanish under self-similar
   // compression, which (V2) does not; Caramana, Shashkov and Whalen). The

@@ -6,6 +6,7 @@
 #include <hullpoint/core/geometry.hpp>
 #include <hullpoint/core/mat.hpp>
 #include <hullpoint/core/neighbor_list.hpp>
+#include <hullpoint/core/sym_eigen.hpp>
 #include <hullpoint/core/sym_tensor.hpp>
 #include <hullpoint/core/vec.hpp>
 #include <hullpoint/kernels/detail/q2_limiter.hpp>
@@ -36,6 +37,19 @@ struct ViscosityCoefficients {
 // x.u < -eps |x||u| without a square root; false whenever x or u is 0.
 KOKKOS_INLINE_FUNCTION bool approaching(double xu, double xx, double uu, double switch_tol2) {
   return xu < 0.0 && xu * xu > switch_tol2 * xx * uu;
+}
+
+// The rz hoop Q's length (squared, for Q2) from the pairs' in-plane moment
+// A (G = sum |x| n n^T for Q1, mean x x^T for Q2): its mean principal value
+// `mean`, but within that distance of the axis at most `cap` (r, or r^2),
+// and never below the smallest principal value. Beside the axis the hoop
+// direction is the radial one turned (on it Q_tt = Q_rr), so it takes the
+// radial spacing that Q_rr sees: where the cells are thin in r (the cold
+// inflow beside the axis in spherical Noh) the mean made Q_tt about 3 Q_rr,
+// and the hoop force (Q_tt - Q_rr) / r pushed the inflow off the axis. On
+// an isotropic set both principal values are the mean.
+KOKKOS_INLINE_FUNCTION double hoop_length(const Mat<2>& A, double mean, double cap) {
+  return math::max(sym_eigen(A).lambda[1], math::min(mean, cap));
 }
 
 // Q of one stress point: the in-plane/3-D tensor (full, Q1 possibly not
@@ -77,6 +91,8 @@ struct ViscosityEvaluator {
     double r_sum = 0.0;   // tr G, for the hoop length scale
     double xx_sum = 0.0;  // sum |x|^2 over the n_dir neighbours with a direction
     int n_dir = 0;
+    // rz: the moments of the hoop lengths (hoop_length)
+    [[maybe_unused]] Mat<D> G = Mat<D>::zero(), xx_moment = Mat<D>::zero();
 
     const int end = nl.offsets(i + 1);
     // (V2) is a weighted mean, so its weights may be scaled freely: measured
@@ -109,6 +125,10 @@ struct ViscosityEvaluator {
       r_sum += r;
       xx_sum += xx;
       ++n_dir;
+      if constexpr (Geometry::axisymmetric) {
+        add_outer(G, inv_r, x, x);
+        add_outer(xx_moment, 1.0, x, x);
+      }
       for (int a = 0; a < D; ++a)
         for (int b = 0; b < D; ++b) m1[a][b] += inv_r * x[a] * u[b];
       if (k.q1_limiter) {  // weighted like the pair's share of Q1, |n (x) u| = |u|
@@ -159,17 +179,21 @@ struct ViscosityEvaluator {
         out.q(a, b) = q2 + scale1 * q1;
       }
     out.q_tt = 0.0;
-    if (Geometry::axisymmetric && (k.hoop_q1 || k.hoop_q2)) {
-      if (xs[0] > 0.0) {
-        const double d_tt = us[0] / xs[0];
-        // Q1_tt = -a1 rho c g D_tt, g = tr(G) / 2.
-        if (k.hoop_q1) out.q_tt += scale1 * (r_sum / D) * d_tt;
-        // Q2_tt = a2 rho h^2 D_tt^2 in hoop compression, h^2 = mean |x|^2 / 2:
-        // under uniform compression it equals the in-plane diagonal of (V2).
-        if (k.hoop_q2 && d_tt < 0.0 && n_dir > 0)
-          out.q_tt += keep2 * k.a2 * rho_i * (xx_sum / (D * n_dir)) * d_tt * d_tt;
+    if constexpr (Geometry::axisymmetric) {
+      if (!(xs[0] > 0.0)) {
+        if (k.hoop_q1 || k.hoop_q2) out.q_tt = out.q(0, 0);  // on the axis the hoop and radial directions are alike
       } else {
-        out.q_tt = out.q(0, 0);  // on the axis the hoop and radial directions are alike
+        const double r_s = xs[0], d_tt = us[0] / r_s;
+        // Q1_tt = -a1 rho c g D_tt, g = tr(G) / 2 (hoop_length beside the axis).
+        if (k.hoop_q1) out.q_tt += scale1 * hoop_length(G, r_sum / D, r_s) * d_tt;
+        // Q2_tt = a2 rho h^2 D_tt^2 in hoop compression, h^2 = mean |x|^2 / 2
+        // (hoop_length beside the axis): under uniform compression it equals
+        // the in-plane diagonal of (V2).
+        if (k.hoop_q2 && d_tt < 0.0 && n_dir > 0) {
+          xx_moment *= 1.0 / n_dir;
+          const double h2 = hoop_length(xx_moment, xx_sum / (D * n_dir), r_s * r_s);
+          out.q_tt += keep2 * k.a2 * rho_i * h2 * d_tt * d_tt;
+        }
       }
     }
     return out;
