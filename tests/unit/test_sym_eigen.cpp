@@ -88,6 +88,30 @@ TEMPLATE_LIST_TEST_CASE("sym_eigen 2x2 matches Eigen on 10000 random matrices", 
   check_against_eigen<TestType, 2>(12u);
 }
 
+TEMPLATE_LIST_TEST_CASE("sym_eigenvalues 2x2 are sym_eigen's eigenvalues bit for bit", "[core][eigen]", Backends) {
+  using Space = TestType;
+  constexpr int n = 10000;
+  auto host = random_symmetric<2>(n, 15u);
+  for (int k = 0; k < n; k += 7) host[k] *= 1e-200;  // scaling: entries whose squares underflow
+  for (int k = 3; k < n; k += 7) host[k] *= 1e200;   // and overflow
+  auto in = hullpoint::test::to_device<Space>(host, "hullpoint::test::matrices");
+  Kokkos::View<hullpoint::Vec<2>*, typename Space::memory_space> values("hullpoint::test::values", n), full(
+      "hullpoint::test::full", n);
+  Kokkos::parallel_for(
+      "hullpoint::test::sym_eigenvalues", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int k) {
+        values(k) = hullpoint::sym_eigenvalues(in(k));
+        full(k) = hullpoint::sym_eigen(in(k)).lambda;
+      });
+  auto v = hullpoint::test::to_host(values);
+  auto f = hullpoint::test::to_host(full);
+  for (int k = 0; k < n; ++k) {
+    INFO("matrix " << k);
+    CHECK(v(k)[0] == f(k)[0]);
+    CHECK(v(k)[1] == f(k)[1]);
+    CHECK(v(k)[1] <= v(k)[0]);
+  }
+}
+
 TEMPLATE_LIST_TEST_CASE("sym_eigen 3x3 matches Eigen on 10000 random matrices", "[core][eigen]", Backends) {
   check_against_eigen<TestType, 3>(13u);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Eigen-decomposition of small symmetric matrices, A = R diag(lambda) R^T,
-// eigenvalues in descending order, eigenvectors in the columns of R.
+// eigenvalues in descending order, eigenvectors in the columns of R
+// (sym_eigenvalues: a 2x2's eigenvalues alone, the same bits).
 // 2x2 in closed form; 3x3 by cyclic Jacobi, which stays accurate for
 // repeated and nearly repeated eigenvalues where analytic formulas lose digits.
 // Both work on A scaled by a power of two that brings its largest entry into
@@ -57,24 +58,50 @@ KOKKOS_INLINE_FUNCTION double inverse_binade(double m) {
 
 }  // namespace detail
 
-KOKKOS_INLINE_FUNCTION SymEigen<2> sym_eigen(const Mat<2>& A) {
+namespace detail {
+
+// A 2x2 symmetric scaled by k (inverse_binade of its largest entry) and its
+// eigenvalues l1 = mean + r, l2 = mean - r of the scaled matrix.
+struct ScaledSym2 {
+  double k, a, d, b, l1, l2;
+};
+
+KOKKOS_INLINE_FUNCTION ScaledSym2 scaled_eigenvalues(const Mat<2>& A) {
   const double b0 = 0.5 * (A(0, 1) + A(1, 0));
-  const double k = detail::inverse_binade(math::max(math::max(math::abs(A(0, 0)), math::abs(A(1, 1))), math::abs(b0)));
-  const double a = k * A(0, 0), d = k * A(1, 1), b = k * b0;
-  const double mean = 0.5 * (a + d);
-  const double r = math::hypot(0.5 * (a - d), b);
+  ScaledSym2 s;
+  s.k = inverse_binade(math::max(math::max(math::abs(A(0, 0)), math::abs(A(1, 1))), math::abs(b0)));
+  s.a = s.k * A(0, 0);
+  s.d = s.k * A(1, 1);
+  s.b = s.k * b0;
+  const double mean = 0.5 * (s.a + s.d);
+  const double r = math::hypot(0.5 * (s.a - s.d), s.b);
   // The larger-magnitude root is accurate; get the other from the determinant.
-  double l1 = mean + r, l2 = mean - r;
-  const double det = a * d - b * b;
-  if (mean >= 0.0 && l1 != 0.0) l2 = det / l1;
-  else if (mean < 0.0 && l2 != 0.0) l1 = det / l2;
-  const double theta = 0.5 * math::atan2(2.0 * b, a - d);
-  const double c = math::cos(theta), s = math::sin(theta);
+  s.l1 = mean + r;
+  s.l2 = mean - r;
+  const double det = s.a * s.d - s.b * s.b;
+  if (mean >= 0.0 && s.l1 != 0.0) s.l2 = det / s.l1;
+  else if (mean < 0.0 && s.l2 != 0.0) s.l1 = det / s.l2;
+  return s;
+}
+
+}  // namespace detail
+
+// The eigenvalues alone, descending: sym_eigen(A).lambda without the
+// trigonometry of the vectors.
+KOKKOS_INLINE_FUNCTION Vec<2> sym_eigenvalues(const Mat<2>& A) {
+  const detail::ScaledSym2 s = detail::scaled_eigenvalues(A);
+  return s.l2 > s.l1 ? Vec<2>{{s.l2 / s.k, s.l1 / s.k}} : Vec<2>{{s.l1 / s.k, s.l2 / s.k}};
+}
+
+KOKKOS_INLINE_FUNCTION SymEigen<2> sym_eigen(const Mat<2>& A) {
+  const detail::ScaledSym2 s = detail::scaled_eigenvalues(A);
+  const double theta = 0.5 * math::atan2(2.0 * s.b, s.a - s.d);
+  const double c = math::cos(theta), sn = math::sin(theta);
   SymEigen<2> e;
-  e.lambda = Vec<2>{{l1 / k, l2 / k}};
-  e.R(0, 0) = c;  e.R(0, 1) = -s;
-  e.R(1, 0) = s;  e.R(1, 1) = c;
-  if (l2 > l1) detail::sort_descending(e);
+  e.lambda = Vec<2>{{s.l1 / s.k, s.l2 / s.k}};
+  e.R(0, 0) = c;  e.R(0, 1) = -sn;
+  e.R(1, 0) = sn; e.R(1, 1) = c;
+  if (s.l2 > s.l1) detail::sort_descending(e);
   return e;
 }
 

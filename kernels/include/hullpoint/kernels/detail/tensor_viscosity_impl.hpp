@@ -41,15 +41,15 @@ KOKKOS_INLINE_FUNCTION bool approaching(double xu, double xx, double uu, double 
 
 // The rz hoop Q's length (squared, for Q2) from the pairs' in-plane moment
 // A (G = sum |x| n n^T for Q1, mean x x^T for Q2): its mean principal value
-// `mean`, but within that distance of the axis at most `cap` (r, or r^2),
-// and never below the smallest principal value. Beside the axis the hoop
-// direction is the radial one turned (on it Q_tt = Q_rr), so it takes the
-// radial spacing that Q_rr sees: where the cells are thin in r (the cold
-// inflow beside the axis in spherical Noh) the mean made Q_tt about 3 Q_rr,
-// and the hoop force (Q_tt - Q_rr) / r pushed the inflow off the axis. On
-// an isotropic set both principal values are the mean.
-KOKKOS_INLINE_FUNCTION double hoop_length(const Mat<2>& A, double mean, double cap) {
-  return math::max(sym_eigen(A).lambda[1], math::min(mean, cap));
+// tr(A) / 2, but at most `cap` (r, or r^2) and never below the smallest
+// principal value. Beside the axis the hoop direction is the radial one
+// turned (on it Q_tt = Q_rr), so it takes the radial spacing that Q_rr
+// sees: where cells are thin in r (spherical Noh's cold inflow beside the
+// axis) the mean made Q_tt about 3 Q_rr, and the hoop force
+// (Q_tt - Q_rr) / r pushed the inflow off the axis. On an isotropic set both
+// principal values are the mean.
+KOKKOS_INLINE_FUNCTION double hoop_length(const Mat<2>& A, double cap) {
+  return math::max(sym_eigenvalues(A)[1], math::min(0.5 * trace(A), cap));
 }
 
 // Q of one stress point: the in-plane/3-D tensor (full, Q1 possibly not
@@ -88,11 +88,10 @@ struct ViscosityEvaluator {
     double phi1_sum = 0.0, speed_sum = 0.0;  // the Q1 limiter's sum |u| phi and sum |u|
     const Mat<D> L_s = (k.q2_limiter || k.q1_limiter) ? limiter.stress_gradient(i) : Mat<D>::zero();
     double u4_sum = 0.0;  // Variant B denominator
-    double r_sum = 0.0;   // tr G, for the hoop length scale
-    double xx_sum = 0.0;  // sum |x|^2 over the n_dir neighbours with a direction
-    int n_dir = 0;
-    // rz: the moments of the hoop lengths (hoop_length)
+    // rz: the moments of the hoop lengths (hoop_length) over the n_dir
+    // neighbours with a direction
     [[maybe_unused]] Mat<D> G = Mat<D>::zero(), xx_moment = Mat<D>::zero();
+    [[maybe_unused]] int n_dir = 0;
 
     const int end = nl.offsets(i + 1);
     // (V2) is a weighted mean, so its weights may be scaled freely: measured
@@ -121,13 +120,11 @@ struct ViscosityEvaluator {
       const double xx = dot(x, x), uu = dot(u, u), xu = dot(x, u);
       if (F2 == Q2Form::continuous) u4_sum += uu * uu;
       if (!(xx > 0.0)) continue;  // coincident points have no direction
-      const double r = math::sqrt(xx), inv_r = 1.0 / r;
-      r_sum += r;
-      xx_sum += xx;
-      ++n_dir;
+      const double inv_r = 1.0 / math::sqrt(xx);
       if constexpr (Geometry::axisymmetric) {
         add_outer(G, inv_r, x, x);
         add_outer(xx_moment, 1.0, x, x);
+        ++n_dir;
       }
       for (int a = 0; a < D; ++a)
         for (int b = 0; b < D; ++b) m1[a][b] += inv_r * x[a] * u[b];
@@ -185,14 +182,13 @@ struct ViscosityEvaluator {
       } else {
         const double r_s = xs[0], d_tt = us[0] / r_s;
         // Q1_tt = -a1 rho c g D_tt, g = tr(G) / 2 (hoop_length beside the axis).
-        if (k.hoop_q1) out.q_tt += scale1 * hoop_length(G, r_sum / D, r_s) * d_tt;
+        if (k.hoop_q1) out.q_tt += scale1 * hoop_length(G, r_s) * d_tt;
         // Q2_tt = a2 rho h^2 D_tt^2 in hoop compression, h^2 = mean |x|^2 / 2
         // (hoop_length beside the axis): under uniform compression it equals
         // the in-plane diagonal of (V2).
         if (k.hoop_q2 && d_tt < 0.0 && n_dir > 0) {
           xx_moment *= 1.0 / n_dir;
-          const double h2 = hoop_length(xx_moment, xx_sum / (D * n_dir), r_s * r_s);
-          out.q_tt += keep2 * k.a2 * rho_i * h2 * d_tt * d_tt;
+          out.q_tt += keep2 * k.a2 * rho_i * hoop_length(xx_moment, r_s * r_s) * d_tt * d_tt;
         }
       }
     }
