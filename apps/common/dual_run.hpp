@@ -112,7 +112,14 @@ class DualRunFiles {
     restart(y);
   }
 
-  void snapshot(const State& y) { series_.write(io::dual_snapshot<Geometry>(y.stress, y.velocity, y.steps, y.t)); }
+  void snapshot(const State& y) {
+    auto snap = io::dual_snapshot<Geometry>(y.stress, y.velocity, y.steps, y.t);
+    if (add_fields_) add_fields_(y, snap);
+    series_.write(snap);
+  }
+
+  // add(y, snapshot) adds the app's own fields to every snapshot from now on.
+  void add_to_snapshots(std::function<void(const State&, io::Snapshot&)> add) { add_fields_ = std::move(add); }
 
   void restart(const State& y) const {
     io::RestartData r;
@@ -145,6 +152,7 @@ class DualRunFiles {
   std::filesystem::path dir_;
   OutputSchedule schedule_;
   std::function<void(io::RestartData&)> put_extra_;
+  std::function<void(const State&, io::Snapshot&)> add_fields_;
   io::SnapshotSeries series_;
 };
 

@@ -23,6 +23,7 @@
 #include "noh_config.hpp"
 #include "noh_output.hpp"
 
+#include "acceleration_output.hpp"
 #include "app_main.hpp"
 #include "dual_run.hpp"
 #include "hydro_deck.hpp"
@@ -100,12 +101,13 @@ int run(const noh_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
     if (cfg.dt_initial > 0.0) y.dt_last = cfg.dt_initial / cfg.hydro.growth_cap;
   }
 
+  hullpoint::DualHydroStepper<Geometry, Gas, Space> stepper(space, y, Gas{hullpoint::IdealGas{cfg.setup.gamma}},
+                                                            params);
+  if (cfg.acceleration_parts) hullpoint::app::add_acceleration_parts(app_name, files, stepper, false);  // a gas: no deviator
   const auto wall_start = std::chrono::steady_clock::now();
   if (!opt.restart) files.begin(y);
   const std::int64_t first_step = y.steps;
   hullpoint::io::Progress progress(t, cfg.t_end, opt.quiet);
-  hullpoint::DualHydroStepper<Geometry, Gas, Space> stepper(space, y, Gas{hullpoint::IdealGas{cfg.setup.gamma}},
-                                                            params);
   const std::string failure = hullpoint::app::run_steps(stepper, y, cfg.t_end, cfg.max_steps, files, progress,
                                                         [](const auto&) { return false; });
   const bool stepped = failure.empty() && t >= cfg.t_end;

@@ -53,9 +53,10 @@ endif()
 # hullpoint-noh against the exact solution (issue 7): the cylindrical
 # paper-size case within the issue's tolerances, the L1 error falling from
 # the rz paper case to its 2x refinement, the 3D octant running to its end,
-# and restart equivalence.
+# restart equivalence, and the snapshots' acceleration parts (a diagnostic
+# that changes no result).
 if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
-  foreach(_case cylindrical refinement spherical_3d restart)
+  foreach(_case cylindrical refinement spherical_3d restart acceleration_parts)
     add_test(NAME noh_app_${_case}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_noh_app.py $<TARGET_FILE:hullpoint-noh>
               ${PROJECT_SOURCE_DIR}/apps/noh ${CMAKE_CURRENT_BINARY_DIR}/noh_app ${_case})
@@ -68,7 +69,9 @@ if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
   endif()
   # The short restart run is the app run of the sanitizer job (ctest -L smoke).
   set_tests_properties(noh_app_restart PROPERTIES LABELS smoke)
-  hullpoint_threaded_tests(noh_app_cylindrical noh_app_refinement noh_app_spherical_3d noh_app_restart)
+  set_tests_properties(noh_app_acceleration_parts PROPERTIES SKIP_RETURN_CODE 77)  # without h5py
+  hullpoint_threaded_tests(noh_app_cylindrical noh_app_refinement noh_app_spherical_3d noh_app_restart
+                           noh_app_acceleration_parts)
 endif()
 # Issue 9: hullpoint-noh killed at several moments, every file it left
 # checked (crash_safe_output); the apps' results with 1 and 2 threads and

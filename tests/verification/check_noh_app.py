@@ -17,6 +17,12 @@ CASE is one of
                with a restart file and profile identical byte for byte to
                the uninterrupted run's; a shorter fresh run into the same
                folder leaves none of the longer run's snapshots or restarts
+  acceleration_parts
+               the short rz run with [output] acceleration_parts = true:
+               every snapshot's velocity points hold finite a_pressure,
+               a_viscosity and a_hourglass (n_v, 2), the XDMF names them,
+               and the final restart file and profile are byte for byte
+               those of the run without them
 """
 
 import json
@@ -85,16 +91,22 @@ def case_spherical_3d(app, deck_dir, work):
         fail(f"total energy {e0} -> {e1}, more than 2 % off")
 
 
-def case_restart(app, deck_dir, work):
+def short_rz_deck(deck_dir, work, name, extra_output=""):
+    """noh-rz.toml to 4 us with outputs every 1 and 1.5 us, written to WORK/NAME; returns (path, text)."""
     with open(os.path.join(deck_dir, "noh-rz.toml")) as f:
         text = f.read()
     text = re.sub(r"(?m)^t_end = .*$", "t_end = 4.0", text)
     text = re.sub(r"(?m)^snapshot_interval = .*$", "snapshot_interval = 1.0", text)
-    text = re.sub(r"(?m)^restart_interval = .*$", "restart_interval = 1.5", text)
-    deck = os.path.join(work, "restart.toml")
+    text = re.sub(r"(?m)^restart_interval = .*$", "restart_interval = 1.5" + extra_output, text)
+    deck = os.path.join(work, name)
     os.makedirs(work, exist_ok=True)
     with open(deck, "w") as f:
         f.write(text)
+    return deck, text
+
+
+def case_restart(app, deck_dir, work):
+    deck, text = short_rz_deck(deck_dir, work, "restart.toml")
     full, resumed = os.path.join(work, "full"), os.path.join(work, "resumed")
     s = run_deck(app, deck, full)
     files = sorted(n for n in os.listdir(full) if n.startswith("restart_"))
@@ -117,12 +129,56 @@ def case_restart(app, deck_dir, work):
         fail(f"after a shorter rerun ({short['steps']} steps) into {full}: {numbered}")
 
 
+def case_acceleration_parts(app, deck_dir, work):
+    try:
+        import h5py
+        import numpy
+    except ImportError:
+        print("h5py or numpy missing: skipped")
+        sys.exit(77)
+    plain, _ = short_rz_deck(deck_dir, work, "plain.toml")
+    parts, _ = short_rz_deck(deck_dir, work, "parts.toml", "\nacceleration_parts = true")
+    a, b = os.path.join(work, "plain"), os.path.join(work, "parts")
+    s = run_deck(app, plain, a)
+    run_deck(app, parts, b)
+    for name in ("restart_%08d.hprst" % s["steps"], "profile.csv"):
+        with open(os.path.join(a, name), "rb") as fa, open(os.path.join(b, name), "rb") as fb:
+            if fa.read() != fb.read():
+                fail(f"{name} differs with acceleration_parts = true")
+    fields = ("a_pressure", "a_viscosity", "a_hourglass")
+    snapshots = sorted(n for n in os.listdir(b) if re.fullmatch(r"snapshot_[0-9]+\.h5", n))
+    if len(snapshots) < 3:
+        fail(f"expected snapshots in {b}: {snapshots}")
+    pressure_seen = False
+    for name in snapshots:
+        with h5py.File(os.path.join(b, name), "r") as f:
+            v = f["velocity_points"]
+            n_v = v["x"].shape[0]
+            for field in fields:
+                if field not in v:
+                    fail(f"{name}: no velocity_points/{field}")
+                data = v[field][...]
+                if data.shape != (n_v, 2) or not numpy.isfinite(data).all():
+                    fail(f"{name}: velocity_points/{field} has shape {data.shape} or is not finite")
+            pressure_seen = pressure_seen or numpy.abs(v["a_pressure"][...]).max() > 0.0
+        with open(os.path.join(b, name[:-3] + ".xmf")) as x:
+            xdmf = x.read()
+        for field in fields:
+            if f'Name="{field}"' not in xdmf:
+                fail(f"{name[:-3]}.xmf does not name {field}")
+        with h5py.File(os.path.join(a, name), "r") as f:
+            if any(field in f["velocity_points"] for field in fields):
+                fail(f"{name} of the run without acceleration_parts holds them")
+    if not pressure_seen:
+        fail("a_pressure is zero in every snapshot")
+
+
 def main():
     if len(sys.argv) != 5:
         fail("usage: check_noh_app.py APP DECK_DIR WORK_DIR CASE")
     app, deck_dir, work, case = sys.argv[1:]
     cases = {"cylindrical": case_cylindrical, "refinement": case_refinement, "spherical_3d": case_spherical_3d,
-             "restart": case_restart}
+             "restart": case_restart, "acceleration_parts": case_acceleration_parts}
     if case not in cases:
         fail(f"unknown case {case}")
     cases[case](app, deck_dir, os.path.join(work, case))

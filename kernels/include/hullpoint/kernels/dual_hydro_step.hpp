@@ -64,6 +64,22 @@ struct DualRates {
         S(label + "::S", n_s, nc) {}
 };
 
+// Velocity-point accelerations by cause (DualHydroStepper::acceleration_parts),
+// each (n_v, Dim).
+template <int Dim, class Mem>
+struct AccelerationParts {
+  VectorView<Mem> pressure, deviator, viscosity, hourglass;
+
+  void resize(int n_v) {
+    if (pressure.extent(0) == static_cast<std::size_t>(n_v)) return;
+    const std::string l = "hullpoint::dual_hydro::acceleration_parts";
+    pressure = VectorView<Mem>(l + "::pressure", n_v, Dim);
+    deviator = VectorView<Mem>(l + "::deviator", n_v, Dim);
+    viscosity = VectorView<Mem>(l + "::viscosity", n_v, Dim);
+    hourglass = VectorView<Mem>(l + "::hourglass", n_v, Dim);
+  }
+};
+
 template <class Geometry, class Material, class ExecSpace>
 class DualHydroStepper {
  public:
@@ -174,36 +190,10 @@ class DualHydroStepper {
     detail::require_finite(space_, s.p, at, "stress point", "pressure");
     detail::require_finite(space_, s.c, at, "stress point", "sound speed");
     detail::require_finite_rows(space_, L_, at, "stress point", "velocity gradient");
-    {
-      const auto S = s.S, Q = Q_, sigma = sigma_, sx = s.x, vx = v.x;
-      const auto off = y.stress_to_vel.offsets, idx = y.stress_to_vel.indices;
-      Kokkos::parallel_for(
-          "hullpoint::dual_hydro::acting_stress", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_s),
-          KOKKOS_LAMBDA(int i) {
-            detail::ActingStress<Geometry>::compute(i, p, S, Q, flags, sx, vx, off, idx, sigma);
-          });
-    }
+    acting_stress(y, p, s.S, Q_);
     // 6. velocity points: density and divergence of the acting stress, or
     // the compatible force
-    if (compatible) {
-      const std::size_t nnz = mirrors_.list.nnz();
-      if (entry_force_.extent(0) != nnz)
-        entry_force_ = VectorView<Mem>(
-            Kokkos::view_alloc(space_, Kokkos::WithoutInitializing, "hullpoint::dual_hydro::entry_force"), nnz, D);
-      detail::compatible_entry_forces<Geometry>(space_, s.x, sigma_, s.mass, rho, flags, mirrors_, mls, entry_force_);
-      const auto u = v.u, xv = r.xv, uv = r.uv;
-      Kokkos::parallel_for(
-          "hullpoint::dual_hydro::velocity_rates", Kokkos::RangePolicy<ExecSpace>(space_, 0, n_v),
-          KOKKOS_LAMBDA(int i) {
-            for (int a = 0; a < D; ++a) {
-              xv(i, a) = u(i, a);
-              uv(i, a) = 0.0;
-            }
-          });
-      detail::add_entry_acceleration<D>(space_, mirrors_, transpose_, entry_force_, v.mass, r.uv);
-    } else {
-      velocity_divergence_rates(y, r, at);
-    }
+    stress_acceleration(y, r, at);
     if (hourglass) detail::add_entry_acceleration<D>(space_, mirrors_, transpose_, hg_.edge_force, v.mass, r.uv);
     // 7. stress-point rates
     {
@@ -264,6 +254,78 @@ class DualHydroStepper {
     }
     detail::require_positive(space_, Kokkos::subview(rho_v_, Kokkos::ALL, 0), at, "velocity point",
                              "interpolated density");
+  }
+
+  // Step 5: the acting stress -p I + S - Q (any of them may be a zero View)
+  // with the symmetry and free-surface conditions, into sigma_.
+  template <class P, class S, class Q>
+  void acting_stress(const State& y, const P& p, const S& S_dev, const Q& Q_visc) {
+    const auto flags = y.stress.flags;
+    const auto sx = y.stress.x, vx = y.velocity.x;
+    const auto sigma = sigma_;
+    const auto off = y.stress_to_vel.offsets, idx = y.stress_to_vel.indices;
+    Kokkos::parallel_for(
+        "hullpoint::dual_hydro::acting_stress", Kokkos::RangePolicy<ExecSpace>(space_, 0, y.stress.size()),
+        KOKKOS_LAMBDA(int i) {
+          detail::ActingStress<Geometry>::compute(i, p, S_dev, Q_visc, flags, sx, vx, off, idx, sigma);
+        });
+  }
+
+  // Step 6 without the hourglass damping: r.xv = u and r.uv = the
+  // acceleration by sigma_, its divergence or the compatible force.
+  void stress_acceleration(const State& y, DualRates<D, Mem>& r, const std::string& at) {
+    if (params_.stress_force != StressForce::compatible) {
+      velocity_divergence_rates(y, r, at);
+      return;
+    }
+    const auto& s = y.stress;
+    const std::size_t nnz = mirrors_.list.nnz();
+    if (entry_force_.extent(0) != nnz)
+      entry_force_ = VectorView<Mem>(
+          Kokkos::view_alloc(space_, Kokkos::WithoutInitializing, "hullpoint::dual_hydro::entry_force"), nnz, D);
+    detail::compatible_entry_forces<Geometry>(space_, s.x, sigma_, s.mass, s.rho, s.flags, mirrors_, params_.mls,
+                                              entry_force_);
+    const auto u = y.velocity.u, xv = r.xv, uv = r.uv;
+    Kokkos::parallel_for(
+        "hullpoint::dual_hydro::velocity_rates", Kokkos::RangePolicy<ExecSpace>(space_, 0, y.velocity.size()),
+        KOKKOS_LAMBDA(int i) {
+          for (int a = 0; a < D; ++a) {
+            xv(i, a) = u(i, a);
+            uv(i, a) = 0.0;
+          }
+        });
+    detail::add_entry_acceleration<D>(space_, mirrors_, transpose_, entry_force_, y.velocity.mass, r.uv);
+  }
+
+  // Diagnostics: the velocity points' acceleration at state y split by what
+  // drives it: the pressure, the deviatoric stress and the viscosity (each
+  // the divergence, or the compatible force, of its share of the acting
+  // stress under the same conditions, all linear in it) and the hourglass
+  // damping. They sum to du/dt of evaluate_rates(y). Costs one rate
+  // evaluation and three accelerations; the state and the steps that follow
+  // are unchanged (every step evaluates its rates afresh).
+  void acceleration_parts(const State& y, AccelerationParts<D, Mem>& parts,
+                          const std::string& at = "acceleration_parts") {
+    const int n_s = y.stress.size(), n_v = y.velocity.size();
+    const std::string l = "hullpoint::dual_hydro::parts";
+    DualRates<D, Mem> r(n_s, n_v, nc, l + "::rates");
+    evaluate_rates(y, r, at);
+    parts.resize(n_v);
+    const ScalarView<Mem> no_p(l + "::zero_p", n_s);
+    const TensorView<Mem> no_tensor(l + "::zero_tensor", n_s, nc);
+    auto part = [&](const auto& p, const auto& S_dev, const auto& Q_visc, const VectorView<Mem>& out) {
+      acting_stress(y, p, S_dev, Q_visc);
+      stress_acceleration(y, r, at);
+      Kokkos::deep_copy(space_, out, r.uv);
+    };
+    part(y.stress.p, no_tensor, no_tensor, parts.pressure);
+    part(no_p, y.stress.S, no_tensor, parts.deviator);
+    part(no_p, no_tensor, Q_, parts.viscosity);
+    Kokkos::deep_copy(space_, parts.hourglass, 0.0);
+    if (hourglass_on())
+      detail::add_entry_acceleration<D>(space_, mirrors_, transpose_, hg_.edge_force, y.velocity.mass,
+                                        parts.hourglass);
+    space_.fence();
   }
 
   const TensorView<Mem>& viscosity() const { return Q_; }
