@@ -25,6 +25,7 @@
 #include "taylor_config.hpp"
 #include "taylor_output.hpp"
 
+#include "acceleration_output.hpp"
 #include "app_main.hpp"
 #include "dual_run.hpp"
 #include "initial_neighbors.hpp"
@@ -110,11 +111,12 @@ int run(const taylor_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   }
   const double mass_initial = hullpoint::sum_of(y.stress.mass);
 
+  hullpoint::DualHydroStepper<Geometry, Solid, Space> stepper(space, y, material(cfg), params);
+  if (cfg.acceleration_parts) hullpoint::app::add_acceleration_parts(app_name, files, stepper, true);
   const auto wall_start = std::chrono::steady_clock::now();
   if (!opt.restart) files.begin(y);
   const std::int64_t first_step = y.steps;
   hullpoint::io::Progress progress(y.t, cfg.t_max, opt.quiet);
-  hullpoint::DualHydroStepper<Geometry, Solid, Space> stepper(space, y, material(cfg), params);
   double kinetic = hullpoint::kinetic_energy(y.velocity);
   const auto at_rest = [&](const hullpoint::DualHydroState<Geometry, Mem>& s) {
     kinetic = hullpoint::kinetic_energy(s.velocity);

@@ -21,9 +21,9 @@ if(HULLPOINT_ENABLE_HDF5)
 endif()
 # hullpoint-taylor end to end on short runs of its decks: deck errors (exit
 # 2, nothing written), the outputs and invariants of a few steps in rz and
-# 3D, and restart equivalence byte for byte.
+# 3D, restart equivalence byte for byte, and the snapshots' acceleration parts.
 if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
-  foreach(_case bad_deck short_run deck_3d restart to_rest to_rest_2x to_rest_3d)
+  foreach(_case bad_deck short_run deck_3d restart to_rest to_rest_2x to_rest_3d acceleration_parts)
     add_test(NAME taylor_app_${_case}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_taylor_app.py $<TARGET_FILE:hullpoint-taylor>
               ${PROJECT_SOURCE_DIR}/apps/taylor ${CMAKE_CURRENT_BINARY_DIR}/taylor_app ${_case})
@@ -34,6 +34,7 @@ if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
   else()
     set_tests_properties(taylor_app_to_rest_2x taylor_app_to_rest_3d PROPERTIES TIMEOUT 1200)
   endif()
+  set_tests_properties(taylor_app_acceleration_parts PROPERTIES SKIP_RETURN_CODE 77)  # without h5py
 endif()
 # An independent reference for the Taylor anvil (issue 8): a classical HEMP-style
 # rz hydrocode with the decks' copper model that shares no code with

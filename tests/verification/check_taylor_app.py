@@ -18,6 +18,12 @@ CASE is one of
              the same for the 2x rz deck and the 3D quarter-rod deck, which
              stopped at 24 and 31 us with the Noh app's hourglass damping
   deck_3d    one step of the 3D quarter-rod deck with the short_run invariants
+  acceleration_parts
+             the short run with [output] acceleration_parts = true: every
+             snapshot's velocity points hold finite a_pressure, a_deviator,
+             a_viscosity and a_hourglass, the deviator's is not zero once the
+             rod is stressed, and the last restart file and the outline are
+             byte for byte those of the run without them
 """
 
 import json
@@ -190,6 +196,44 @@ def case_to_rest(app, deck_dir, work, deck="taylor-cu-190-rz.toml"):
         fail(f"total energy changed by {100 * energy_error:+.2f} % (more than 1 %)")
 
 
+def case_acceleration_parts(app, deck_dir, work):
+    try:
+        import h5py
+        import numpy
+    except ImportError:
+        print("h5py or numpy missing: skipped")
+        sys.exit(77)
+    plain = short_deck(deck_dir, work, "plain.toml")
+    with open(plain) as f:
+        text = f.read()
+    parts = os.path.join(work, "parts.toml")
+    with open(parts, "w") as f:
+        f.write(re.sub(r"(?m)^restart_interval_us = .*$", "\\g<0>\nacceleration_parts = true", text))
+    a, b = os.path.join(work, "plain"), os.path.join(work, "parts")
+    for deck, out in ((plain, a), (parts, b)):
+        r = run(app, "--deck", deck, "--out", out)
+        if r.returncode != 0:
+            fail(f"{os.path.basename(deck)}: exit {r.returncode}: {r.stderr.strip()}")
+    for name in ("restart_%08d.hprst" % STEPS, "outline.csv"):
+        with open(os.path.join(a, name), "rb") as fa, open(os.path.join(b, name), "rb") as fb:
+            if fa.read() != fb.read():
+                fail(f"{name} differs with acceleration_parts = true")
+    fields = ("a_pressure", "a_deviator", "a_viscosity", "a_hourglass")
+    snapshots = sorted(n for n in os.listdir(b) if re.fullmatch(r"snapshot_[0-9]+\.h5", n))
+    if len(snapshots) < 2:
+        fail(f"expected snapshots in {b}: {snapshots}")
+    deviator_seen = False
+    for name in snapshots:
+        with h5py.File(os.path.join(b, name), "r") as f:
+            v = f["velocity_points"]
+            for field in fields:
+                if field not in v or v[field].shape != v["x"].shape or not numpy.isfinite(v[field][...]).all():
+                    fail(f"{name}: velocity_points/{field} missing, misshapen or not finite")
+            deviator_seen = deviator_seen or numpy.abs(v["a_deviator"][...]).max() > 0.0
+    if not deviator_seen:
+        fail("a_deviator is zero in every snapshot")
+
+
 def main():
     if len(sys.argv) != 5:
         sys.exit(__doc__)
@@ -211,6 +255,8 @@ def main():
         case_to_rest(app, deck_dir, work, "taylor-cu-190-rz-2x.toml")
     elif case == "to_rest_3d":
         case_to_rest(app, deck_dir, work, "taylor-cu-190-3d.toml")
+    elif case == "acceleration_parts":
+        case_acceleration_parts(app, deck_dir, work)
     else:
         sys.exit(f"check_taylor_app.py: unknown case {case}")
     print(f"check_taylor_app.py {case}: ok")
