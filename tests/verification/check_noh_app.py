@@ -32,6 +32,9 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import hullpoint_files as hf  # noqa: E402
+
 
 def fail(message):
     print("FAIL: " + message)
@@ -131,45 +134,20 @@ def case_restart(app, deck_dir, work):
 
 def case_acceleration_parts(app, deck_dir, work):
     try:
-        import h5py
-        import numpy
+        import h5py  # noqa: F401
     except ImportError:
-        print("h5py or numpy missing: skipped")
+        print("h5py missing: skipped")
         sys.exit(77)
     plain, _ = short_rz_deck(deck_dir, work, "plain.toml")
     parts, _ = short_rz_deck(deck_dir, work, "parts.toml", "\nacceleration_parts = true")
     a, b = os.path.join(work, "plain"), os.path.join(work, "parts")
     s = run_deck(app, plain, a)
     run_deck(app, parts, b)
-    for name in ("restart_%08d.hprst" % s["steps"], "profile.csv"):
-        with open(os.path.join(a, name), "rb") as fa, open(os.path.join(b, name), "rb") as fb:
-            if fa.read() != fb.read():
-                fail(f"{name} differs with acceleration_parts = true")
-    fields = ("a_pressure", "a_viscosity", "a_hourglass")
-    snapshots = sorted(n for n in os.listdir(b) if re.fullmatch(r"snapshot_[0-9]+\.h5", n))
-    if len(snapshots) < 3:
-        fail(f"expected snapshots in {b}: {snapshots}")
-    pressure_seen = False
-    for name in snapshots:
-        with h5py.File(os.path.join(b, name), "r") as f:
-            v = f["velocity_points"]
-            n_v = v["x"].shape[0]
-            for field in fields:
-                if field not in v:
-                    fail(f"{name}: no velocity_points/{field}")
-                data = v[field][...]
-                if data.shape != (n_v, 2) or not numpy.isfinite(data).all():
-                    fail(f"{name}: velocity_points/{field} has shape {data.shape} or is not finite")
-            pressure_seen = pressure_seen or numpy.abs(v["a_pressure"][...]).max() > 0.0
-        with open(os.path.join(b, name[:-3] + ".xmf")) as x:
-            xdmf = x.read()
-        for field in fields:
-            if f'Name="{field}"' not in xdmf:
-                fail(f"{name[:-3]}.xmf does not name {field}")
-        with h5py.File(os.path.join(a, name), "r") as f:
-            if any(field in f["velocity_points"] for field in fields):
-                fail(f"{name} of the run without acceleration_parts holds them")
-    if not pressure_seen:
+    problems, largest = hf.check_acceleration_parts(a, b, ("a_pressure", "a_viscosity", "a_hourglass"),
+                                                    ("restart_%08d.hprst" % s["steps"], "profile.csv"))
+    if problems:
+        fail("; ".join(problems[:5]))
+    if not largest["a_pressure"] > 0.0:
         fail("a_pressure is zero in every snapshot")
 
 

@@ -34,6 +34,9 @@ import shutil
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import hullpoint_files as hf  # noqa: E402
+
 STEPS = 12
 
 
@@ -198,10 +201,9 @@ def case_to_rest(app, deck_dir, work, deck="taylor-cu-190-rz.toml"):
 
 def case_acceleration_parts(app, deck_dir, work):
     try:
-        import h5py
-        import numpy
+        import h5py  # noqa: F401
     except ImportError:
-        print("h5py or numpy missing: skipped")
+        print("h5py missing: skipped")
         sys.exit(77)
     plain = short_deck(deck_dir, work, "plain.toml")
     with open(plain) as f:
@@ -214,23 +216,11 @@ def case_acceleration_parts(app, deck_dir, work):
         r = run(app, "--deck", deck, "--out", out)
         if r.returncode != 0:
             fail(f"{os.path.basename(deck)}: exit {r.returncode}: {r.stderr.strip()}")
-    for name in ("restart_%08d.hprst" % STEPS, "outline.csv"):
-        with open(os.path.join(a, name), "rb") as fa, open(os.path.join(b, name), "rb") as fb:
-            if fa.read() != fb.read():
-                fail(f"{name} differs with acceleration_parts = true")
-    fields = ("a_pressure", "a_deviator", "a_viscosity", "a_hourglass")
-    snapshots = sorted(n for n in os.listdir(b) if re.fullmatch(r"snapshot_[0-9]+\.h5", n))
-    if len(snapshots) < 2:
-        fail(f"expected snapshots in {b}: {snapshots}")
-    deviator_seen = False
-    for name in snapshots:
-        with h5py.File(os.path.join(b, name), "r") as f:
-            v = f["velocity_points"]
-            for field in fields:
-                if field not in v or v[field].shape != v["x"].shape or not numpy.isfinite(v[field][...]).all():
-                    fail(f"{name}: velocity_points/{field} missing, misshapen or not finite")
-            deviator_seen = deviator_seen or numpy.abs(v["a_deviator"][...]).max() > 0.0
-    if not deviator_seen:
+    problems, largest = hf.check_acceleration_parts(
+        a, b, ("a_pressure", "a_deviator", "a_viscosity", "a_hourglass"), ("restart_%08d.hprst" % STEPS, "outline.csv"))
+    if problems:
+        fail("; ".join(problems[:5]))
+    if not largest["a_deviator"] > 0.0:
         fail("a_deviator is zero in every snapshot")
 
 
