@@ -42,6 +42,10 @@ double median_nearest_spacing(const io::PointTable& points, const std::string& w
   const std::size_t median = static_cast<std::size_t>(n - 1) / 2;
   std::vector<double> nearest(n);
   for (int attempt = 0; attempt < 2100; ++attempt, radius *= 2.0) {
+    // The box's side, the search radius or the squared distances overflow.
+    if (!std::isfinite(radius))
+      throw Error("cannot derive a default --radius from " + what +
+                  ": its points spread past the range of doubles (pass --radius)");
     const auto candidates = radius_candidates(Host(), x, x, radius, true);
     std::size_t found = 0;
     for (int i = 0; i < n; ++i) {
