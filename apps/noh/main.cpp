@@ -23,7 +23,7 @@
 #include "noh_config.hpp"
 #include "noh_output.hpp"
 
-#include "acceleration_output.hpp"
+#include "rate_parts_output.hpp"
 #include "app_main.hpp"
 #include "dual_run.hpp"
 #include "hydro_deck.hpp"
@@ -103,7 +103,7 @@ int run(const noh_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
 
   hullpoint::DualHydroStepper<Geometry, Gas, Space> stepper(space, y, Gas{hullpoint::IdealGas{cfg.setup.gamma}},
                                                             params);
-  if (cfg.acceleration_parts) hullpoint::app::add_acceleration_parts(app_name, files, stepper, false);  // a gas: no deviator
+  if (cfg.rate_parts) hullpoint::app::add_rate_parts(app_name, files, stepper, false);  // a gas: no deviator
   const auto wall_start = std::chrono::steady_clock::now();
   if (!opt.restart) files.begin(y);
   const std::int64_t first_step = y.steps;

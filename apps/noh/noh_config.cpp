@@ -15,7 +15,7 @@ const std::vector<std::string>& deck_keys() {
       {"problem.geometry", "problem.title", "mesh.spacing", "mesh.extent", "gas.gamma", "gas.rho0",
        "gas.inflow_speed", "time.t_end", "time.dt_initial", "time.max_steps",
        "time.dt_floor", "output.snapshot_interval",
-       "output.restart_interval", "output.acceleration_parts"});
+       "output.restart_interval", "output.rate_parts"});
   return keys;
 }
 
@@ -78,7 +78,7 @@ Config read_config(const Deck& deck) {
 
   c.snapshot_interval = io::require_nonnegative(deck, "output.snapshot_interval");
   c.restart_interval = io::require_nonnegative(deck, "output.restart_interval");
-  c.acceleration_parts = deck.boolean("output.acceleration_parts", false);
+  c.rate_parts = deck.boolean("output.rate_parts", false);
   return c;
 }
 

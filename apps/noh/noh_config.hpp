@@ -17,10 +17,11 @@
 //               dt_floor > 0 (us), <= dt_initial: a step below it stops the run   optional (1e-9)
 //   [output]    snapshot_interval >= 0 (us; 0: first and last only)   required
 //               restart_interval  >= 0 (us; 0: at the end only)       required
-//               acceleration_parts = true: the snapshots' velocity points also
-//                 hold their acceleration by cause, a_pressure, a_viscosity and
-//                 a_hourglass (DualHydroStepper::acceleration_parts; a gas has
-//                 no deviator part); the run itself is unchanged   optional (false)
+//               rate_parts = true: the snapshots also hold the rates by cause,
+//                 the velocity points' a_pressure, a_viscosity, a_hourglass and
+//                 the stress points' de_pressure, de_viscosity, de_hourglass
+//                 (DualHydroStepper::rate_parts; a gas has no deviator part);
+//                 the run itself is unchanged                     optional (false)
 //
 // geometry: "rz" runs the spherical Noh in the (r, z) quadrant
 // (Axisymmetric2D), "cylindrical" the cylindrical Noh in an x-y quadrant
@@ -53,7 +54,7 @@ struct Config {
   std::int64_t max_steps = 10000000;
   double snapshot_interval = 0.0;
   double restart_interval = 0.0;
-  bool acceleration_parts = false;
+  bool rate_parts = false;
 
   hullpoint::noh::Exact exact() const;  // the exact solution this deck runs
 };

@@ -25,7 +25,7 @@
 #include "taylor_config.hpp"
 #include "taylor_output.hpp"
 
-#include "acceleration_output.hpp"
+#include "rate_parts_output.hpp"
 #include "app_main.hpp"
 #include "dual_run.hpp"
 #include "initial_neighbors.hpp"
@@ -112,7 +112,7 @@ int run(const taylor_app::Config& cfg, const hullpoint::app::AppOptions& opt) {
   const double mass_initial = hullpoint::sum_of(y.stress.mass);
 
   hullpoint::DualHydroStepper<Geometry, Solid, Space> stepper(space, y, material(cfg), params);
-  if (cfg.acceleration_parts) hullpoint::app::add_acceleration_parts(app_name, files, stepper, true);
+  if (cfg.rate_parts) hullpoint::app::add_rate_parts(app_name, files, stepper, true);
   const auto wall_start = std::chrono::steady_clock::now();
   if (!opt.restart) files.begin(y);
   const std::int64_t first_step = y.steps;

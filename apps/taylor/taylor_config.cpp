@@ -20,7 +20,7 @@ const std::vector<std::string>& deck_keys() {
         "strength.melt_temperature_K", "strength.specific_heat_J_kg_K", "strength.taylor_quinney",
         "strength.return_mapping",
         "time.t_max_us", "time.rest_fraction", "time.dt_initial_us", "time.max_steps", "time.dt_floor_us",
-        "output.snapshot_interval_us", "output.restart_interval_us", "output.acceleration_parts",
+        "output.snapshot_interval_us", "output.restart_interval_us", "output.rate_parts",
         "experiment.final_length_cm", "experiment.footprint_radius_cm"});
   return keys;
 }
@@ -96,7 +96,7 @@ Config read_config(const Deck& deck) {
 
   c.snapshot_interval = io::require_nonnegative(deck, "output.snapshot_interval_us");
   c.restart_interval = io::require_nonnegative(deck, "output.restart_interval_us");
-  c.acceleration_parts = deck.boolean("output.acceleration_parts", false);
+  c.rate_parts = deck.boolean("output.rate_parts", false);
 
   if (deck.has("experiment.final_length_cm"))
     c.measured_length = io::require_positive(deck, "experiment.final_length_cm");

@@ -26,9 +26,10 @@
 //                max_steps > 0                                   optional (10000000)
 //                dt_floor_us > 0, <= dt_initial_us: a step below it stops the run   optional (1e-9)
 //   [output]     snapshot_interval_us >= 0, restart_interval_us >= 0   required
-//                acceleration_parts = true: the snapshots' velocity points also
-//                  hold their acceleration by cause, a_pressure, a_deviator,
-//                  a_viscosity and a_hourglass; the run is unchanged   optional (false)
+//                rate_parts = true: the snapshots also hold the rates by cause,
+//                  a_pressure, a_deviator, a_viscosity, a_hourglass on the
+//                  velocity points and de_* alike on the stress points; the run
+//                  is unchanged                                   optional (false)
 //   [experiment] final_length_cm > 0, footprint_radius_cm > 0    optional (for comparison)
 //
 // geometry: "rz" runs the rod in the (r, z) half-section (Axisymmetric2D),
@@ -95,7 +96,7 @@ struct Config {
   std::int64_t max_steps = 10000000;
   double snapshot_interval = 0.0;
   double restart_interval = 0.0;
-  bool acceleration_parts = false;
+  bool rate_parts = false;
   std::optional<double> measured_length;     // cm
   std::optional<double> measured_footprint;  // cm
 };

@@ -14,7 +14,7 @@ target_compile_definitions(test_io PRIVATE HULLPOINT_NOH_DECK_DIR="${PROJECT_SOU
 hullpoint_add_test(test_noh SOURCES test_noh.cpp)
 hullpoint_add_test(test_noh_metrics SOURCES test_noh_metrics.cpp HOST_ONLY)
 hullpoint_add_test(test_dual_hydro SOURCES test_dual_hydro.cpp test_hourglass_damping.cpp test_compatible_force.cpp
-                   test_acceleration_parts.cpp)
+                   test_rate_parts.cpp)
 hullpoint_add_test(test_state_checks SOURCES test_state_checks.cpp)  # bad-run checks of the stepper (issue 9)
 hullpoint_add_test(test_determinism SOURCES test_determinism.cpp HOST_ONLY)  # Serial vs OpenMP, input permutations
 hullpoint_add_test(test_taylor SOURCES test_taylor.cpp)

@@ -229,8 +229,8 @@ TEST_CASE("the hullpoint-noh schema accepts a full deck and names each bad key",
   fails(noh_with("t_end = 60.0\n", ""), "missing required key [time] t_end");
   fails(noh_with("restart_interval = 20.0\n", ""), "missing required key [output] restart_interval");
   fails(noh_with("snapshot_interval = 10.0", "snapshot_interval = -1.0"), "[output] snapshot_interval = -1 must be >= 0");
-  fails(noh_with("restart_interval = 20.0", "restart_interval = 20.0\nacceleration_parts = 1"),
-        "[output] acceleration_parts = 1 must be true or false");
+  fails(noh_with("restart_interval = 20.0", "restart_interval = 20.0\nrate_parts = 1"),
+        "[output] rate_parts = 1 must be true or false");
   fails(noh_with("a2 = 4.0", "a2 = 4.0\nq2_form = \"quadratic\""),
         "[viscosity] q2_form = \"quadratic\" must be one of \"normalized\", \"continuous\", \"plain_sum\"");
   fails(noh_with("a2 = 4.0", "a2 = 4.0\na3 = 1.0"), "unknown key [viscosity] a3 (line 13); known keys in [viscosity]: a1, a2, q1_form, q2_form");
@@ -267,7 +267,7 @@ TEST_CASE("every shipped Noh deck is valid and runs the case it names", "[io][de
     CHECK(c.hydro.growth_cap == 1.1);
     CHECK(c.snapshot_interval > 0.0);
     CHECK(c.restart_interval > 0.0);
-    CHECK_FALSE(c.acceleration_parts);  // a diagnostic, off in the shipped decks
+    CHECK_FALSE(c.rate_parts);  // a diagnostic, off in the shipped decks
     // The gas inside 1.5 r_s at t_end started inside the domain.
     CHECK(1.5 * c.exact().shock_radius(c.t_end) + c.setup.inflow_speed * c.t_end <= c.setup.extent);
   }

@@ -81,7 +81,7 @@ TEST_CASE("the experimental keys are optional", "[taylor][deck]") {
   const auto c = read_text_deck(text);
   CHECK_FALSE(c.measured_length);
   CHECK_FALSE(c.measured_footprint);
-  CHECK_FALSE(c.acceleration_parts);  // the snapshots' diagnostic fields: off unless asked for
+  CHECK_FALSE(c.rate_parts);  // the snapshots' diagnostic fields: off unless asked for
 }
 
 TEST_CASE("each bad Taylor deck key is named", "[taylor][deck]") {
@@ -89,8 +89,8 @@ TEST_CASE("each bad Taylor deck key is named", "[taylor][deck]") {
     INFO(line);
     CHECK_THROWS_WITH(read_text_deck(with_line(key, line)), Contains("deck taylor.toml") && Contains(message));
   };
-  fails("restart_interval_us", "restart_interval_us = 25.0\nacceleration_parts = \"yes\"",
-        "[output] acceleration_parts = \"yes\" must be true or false");
+  fails("restart_interval_us", "restart_interval_us = 25.0\nrate_parts = \"yes\"",
+        "[output] rate_parts = \"yes\" must be true or false");
   // Non-positive moduli and sound speed.
   fails("shear_modulus_GPa", "shear_modulus_GPa = 0.0", "[strength] shear_modulus_GPa = 0 must be > 0");
   fails("shear_modulus_GPa", "shear_modulus_GPa = -47.7", "[strength] shear_modulus_GPa = -47.7 must be > 0");

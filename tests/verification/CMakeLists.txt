@@ -21,9 +21,9 @@ if(HULLPOINT_ENABLE_HDF5)
 endif()
 # hullpoint-taylor end to end on short runs of its decks: deck errors (exit
 # 2, nothing written), the outputs and invariants of a few steps in rz and
-# 3D, restart equivalence byte for byte, and the snapshots' acceleration parts.
+# 3D, restart equivalence byte for byte, and the snapshots' rate parts.
 if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
-  foreach(_case bad_deck short_run deck_3d restart to_rest to_rest_2x to_rest_3d acceleration_parts)
+  foreach(_case bad_deck short_run deck_3d restart to_rest to_rest_2x to_rest_3d rate_parts)
     add_test(NAME taylor_app_${_case}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_taylor_app.py $<TARGET_FILE:hullpoint-taylor>
               ${PROJECT_SOURCE_DIR}/apps/taylor ${CMAKE_CURRENT_BINARY_DIR}/taylor_app ${_case})
@@ -34,7 +34,7 @@ if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
   else()
     set_tests_properties(taylor_app_to_rest_2x taylor_app_to_rest_3d PROPERTIES TIMEOUT 1200)
   endif()
-  set_tests_properties(taylor_app_acceleration_parts PROPERTIES SKIP_RETURN_CODE 77)  # without h5py
+  set_tests_properties(taylor_app_rate_parts PROPERTIES SKIP_RETURN_CODE 77)  # without h5py
 endif()
 # An independent reference for the Taylor anvil (issue 8): a classical HEMP-style
 # rz hydrocode with the decks' copper model that shares no code with
@@ -54,10 +54,10 @@ endif()
 # hullpoint-noh against the exact solution (issue 7): the cylindrical
 # paper-size case within the issue's tolerances, the L1 error falling from
 # the rz paper case to its 2x refinement, the 3D octant running to its end,
-# restart equivalence, and the snapshots' acceleration parts (a diagnostic
+# restart equivalence, and the snapshots' rate parts (a diagnostic
 # that changes no result).
 if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
-  foreach(_case cylindrical refinement spherical_3d restart acceleration_parts)
+  foreach(_case cylindrical refinement spherical_3d restart rate_parts)
     add_test(NAME noh_app_${_case}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_noh_app.py $<TARGET_FILE:hullpoint-noh>
               ${PROJECT_SOURCE_DIR}/apps/noh ${CMAKE_CURRENT_BINARY_DIR}/noh_app ${_case})
@@ -70,9 +70,9 @@ if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
   endif()
   # The short restart run is the app run of the sanitizer job (ctest -L smoke).
   set_tests_properties(noh_app_restart PROPERTIES LABELS smoke)
-  set_tests_properties(noh_app_acceleration_parts PROPERTIES SKIP_RETURN_CODE 77)  # without h5py
+  set_tests_properties(noh_app_rate_parts PROPERTIES SKIP_RETURN_CODE 77)  # without h5py
   hullpoint_threaded_tests(noh_app_cylindrical noh_app_refinement noh_app_spherical_3d noh_app_restart
-                           noh_app_acceleration_parts)
+                           noh_app_rate_parts)
 endif()
 # Issue 9: hullpoint-noh killed at several moments, every file it left
 # checked (crash_safe_output); the apps' results with 1 and 2 threads and

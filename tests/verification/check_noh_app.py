@@ -17,12 +17,12 @@ CASE is one of
                with a restart file and profile identical byte for byte to
                the uninterrupted run's; a shorter fresh run into the same
                folder leaves none of the longer run's snapshots or restarts
-  acceleration_parts
-               the short rz run with [output] acceleration_parts = true:
-               every snapshot's velocity points hold finite a_pressure,
-               a_viscosity and a_hourglass (n_v, 2), the XDMF names them,
-               and the final restart file and profile are byte for byte
-               those of the run without them
+  rate_parts   the short rz run with [output] rate_parts = true: every
+               snapshot holds finite a_pressure, a_viscosity, a_hourglass
+               (velocity points, n_v x 2) and de_pressure, de_viscosity,
+               de_hourglass (stress points), the XDMF names them, the
+               viscosity heats, and the final restart file and profile are
+               byte for byte those of the run without them
 """
 
 import json
@@ -132,23 +132,24 @@ def case_restart(app, deck_dir, work):
         fail(f"after a shorter rerun ({short['steps']} steps) into {full}: {numbered}")
 
 
-def case_acceleration_parts(app, deck_dir, work):
+def case_rate_parts(app, deck_dir, work):
     try:
         import h5py  # noqa: F401
     except ImportError:
         print("h5py missing: skipped")
         sys.exit(77)
     plain, _ = short_rz_deck(deck_dir, work, "plain.toml")
-    parts, _ = short_rz_deck(deck_dir, work, "parts.toml", "\nacceleration_parts = true")
+    parts, _ = short_rz_deck(deck_dir, work, "parts.toml", "\nrate_parts = true")
     a, b = os.path.join(work, "plain"), os.path.join(work, "parts")
     s = run_deck(app, plain, a)
     run_deck(app, parts, b)
-    problems, largest = hf.check_acceleration_parts(a, b, ("a_pressure", "a_viscosity", "a_hourglass"),
-                                                    ("restart_%08d.hprst" % s["steps"], "profile.csv"))
+    fields = {"velocity_points": ("a_pressure", "a_viscosity", "a_hourglass"),
+              "stress_points": ("de_pressure", "de_viscosity", "de_hourglass")}
+    problems, largest = hf.check_rate_parts(a, b, fields, ("restart_%08d.hprst" % s["steps"], "profile.csv"))
     if problems:
         fail("; ".join(problems[:5]))
-    if not largest["a_pressure"] > 0.0:
-        fail("a_pressure is zero in every snapshot")
+    if not (largest["a_pressure"] > 0.0 and largest["de_viscosity"] > 0.0):
+        fail("a_pressure or de_viscosity is zero in every snapshot")
 
 
 def main():
@@ -156,7 +157,7 @@ def main():
         fail("usage: check_noh_app.py APP DECK_DIR WORK_DIR CASE")
     app, deck_dir, work, case = sys.argv[1:]
     cases = {"cylindrical": case_cylindrical, "refinement": case_refinement, "spherical_3d": case_spherical_3d,
-             "restart": case_restart, "acceleration_parts": case_acceleration_parts}
+             "restart": case_restart, "rate_parts": case_rate_parts}
     if case not in cases:
         fail(f"unknown case {case}")
     cases[case](app, deck_dir, os.path.join(work, case))

@@ -18,12 +18,12 @@ CASE is one of
              the same for the 2x rz deck and the 3D quarter-rod deck, which
              stopped at 24 and 31 us with the Noh app's hourglass damping
   deck_3d    one step of the 3D quarter-rod deck with the short_run invariants
-  acceleration_parts
-             the short run with [output] acceleration_parts = true: every
-             snapshot's velocity points hold finite a_pressure, a_deviator,
-             a_viscosity and a_hourglass, the deviator's is not zero once the
-             rod is stressed, and the last restart file and the outline are
-             byte for byte those of the run without them
+  rate_parts the short run with [output] rate_parts = true: every snapshot
+             holds finite a_* (velocity points) and de_* (stress points) of the
+             pressure, deviator, viscosity and hourglass damping, the
+             deviator's are not zero once the rod is stressed, and the last
+             restart file and the outline are byte for byte those of the run
+             without them
 """
 
 import json
@@ -199,7 +199,7 @@ def case_to_rest(app, deck_dir, work, deck="taylor-cu-190-rz.toml"):
         fail(f"total energy changed by {100 * energy_error:+.2f} % (more than 1 %)")
 
 
-def case_acceleration_parts(app, deck_dir, work):
+def case_rate_parts(app, deck_dir, work):
     try:
         import h5py  # noqa: F401
     except ImportError:
@@ -210,18 +210,19 @@ def case_acceleration_parts(app, deck_dir, work):
         text = f.read()
     parts = os.path.join(work, "parts.toml")
     with open(parts, "w") as f:
-        f.write(re.sub(r"(?m)^restart_interval_us = .*$", "\\g<0>\nacceleration_parts = true", text))
+        f.write(re.sub(r"(?m)^restart_interval_us = .*$", "\\g<0>\nrate_parts = true", text))
     a, b = os.path.join(work, "plain"), os.path.join(work, "parts")
     for deck, out in ((plain, a), (parts, b)):
         r = run(app, "--deck", deck, "--out", out)
         if r.returncode != 0:
             fail(f"{os.path.basename(deck)}: exit {r.returncode}: {r.stderr.strip()}")
-    problems, largest = hf.check_acceleration_parts(
-        a, b, ("a_pressure", "a_deviator", "a_viscosity", "a_hourglass"), ("restart_%08d.hprst" % STEPS, "outline.csv"))
+    causes = ("pressure", "deviator", "viscosity", "hourglass")
+    fields = {"velocity_points": tuple("a_" + c for c in causes), "stress_points": tuple("de_" + c for c in causes)}
+    problems, largest = hf.check_rate_parts(a, b, fields, ("restart_%08d.hprst" % STEPS, "outline.csv"))
     if problems:
         fail("; ".join(problems[:5]))
-    if not largest["a_deviator"] > 0.0:
-        fail("a_deviator is zero in every snapshot")
+    if not (largest["a_deviator"] > 0.0 and largest["de_deviator"] > 0.0):
+        fail("a_deviator or de_deviator is zero in every snapshot")
 
 
 def main():
@@ -245,8 +246,8 @@ def main():
         case_to_rest(app, deck_dir, work, "taylor-cu-190-rz-2x.toml")
     elif case == "to_rest_3d":
         case_to_rest(app, deck_dir, work, "taylor-cu-190-3d.toml")
-    elif case == "acceleration_parts":
-        case_acceleration_parts(app, deck_dir, work)
+    elif case == "rate_parts":
+        case_rate_parts(app, deck_dir, work)
     else:
         sys.exit(f"check_taylor_app.py: unknown case {case}")
     print(f"check_taylor_app.py {case}: ok")

@@ -198,35 +198,40 @@ def temporaries(folder):
     return sorted(n for n in os.listdir(folder) if TEMPORARY.match(n))
 
 
-def check_acceleration_parts(plain, parts, fields, same_files):
-    """The [output] acceleration_parts diagnostic, from a run without it (folder
+def check_rate_parts(plain, parts, fields, same_files):
+    """The [output] rate_parts diagnostic, from a run without it (folder
     `plain`) and the same run with it (`parts`): every snapshot of `parts` holds
-    the velocity-point `fields`, finite and shaped like x, named in its XDMF;
-    those of `plain` hold none; `same_files` are byte for byte alike. Returns
-    (problems, the largest |value| of each field over all snapshots)."""
+    `fields` ({point set: names}), finite, one value or one vector per point,
+    named in its XDMF; those of `plain` hold none; `same_files` are byte for
+    byte alike. Returns (problems, the largest |value| of each field over all
+    snapshots)."""
     import h5py
     import numpy
 
-    problems, largest = [], dict.fromkeys(fields, 0.0)
+    problems = []
+    largest = {name: 0.0 for names in fields.values() for name in names}
     for name in same_files:
         with open(os.path.join(plain, name), "rb") as a, open(os.path.join(parts, name), "rb") as b:
             if a.read() != b.read():
-                problems.append(f"{name} differs with acceleration_parts = true")
+                problems.append(f"{name} differs with rate_parts = true")
     snapshots = sorted(n for n in os.listdir(parts) if SNAPSHOT_H5.match(n))
     if len(snapshots) < 2:
         problems.append(f"expected snapshots in {parts}: {snapshots}")
     for name in snapshots:
         with h5py.File(os.path.join(parts, name), "r") as f:
-            v = f["velocity_points"]
-            for field in fields:
-                if field not in v or v[field].shape != v["x"].shape or not numpy.isfinite(v[field][...]).all():
-                    problems.append(f"{name}: velocity_points/{field} missing, misshapen or not finite")
-                else:
-                    largest[field] = max(largest[field], float(numpy.abs(v[field][...]).max()))
+            for group, names in fields.items():
+                g = f[group]
+                n, dim = g["x"].shape
+                for field in names:
+                    shape = (n, dim) if field.startswith("a_") else (n,)
+                    if field not in g or g[field].shape != shape or not numpy.isfinite(g[field][...]).all():
+                        problems.append(f"{name}: {group}/{field} missing, not of shape {shape} or not finite")
+                    else:
+                        largest[field] = max(largest[field], float(numpy.abs(g[field][...]).max()))
         with open(os.path.join(parts, name[:-3] + ".xmf")) as x:
             xdmf = x.read()
-        problems += [f"{name[:-3]}.xmf does not name {field}" for field in fields if f'Name="{field}"' not in xdmf]
+        problems += [f"{name[:-3]}.xmf does not name {field}" for field in largest if f'Name="{field}"' not in xdmf]
         with h5py.File(os.path.join(plain, name), "r") as f:
-            if any(field in f["velocity_points"] for field in fields):
-                problems.append(f"{name} of the run without acceleration_parts holds them")
+            if any(field in f[group] for group, names in fields.items() for field in names):
+                problems.append(f"{name} of the run without rate_parts holds them")
     return problems, largest

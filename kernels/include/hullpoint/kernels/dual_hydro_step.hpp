@@ -64,19 +64,28 @@ struct DualRates {
         S(label + "::S", n_s, nc) {}
 };
 
-// Velocity-point accelerations by cause (DualHydroStepper::acceleration_parts),
-// each (n_v, Dim).
+// The rates by cause (DualHydroStepper::rate_parts): the velocity points'
+// du/dt, (n_v, Dim) each, and the stress points' de/dt, (n_s), from the
+// pressure, the deviatoric stress, the viscosity and the hourglass damping.
 template <int Dim, class Mem>
-struct AccelerationParts {
-  VectorView<Mem> pressure, deviator, viscosity, hourglass;
+struct RateParts {
+  VectorView<Mem> a_pressure, a_deviator, a_viscosity, a_hourglass;
+  ScalarView<Mem> de_pressure, de_deviator, de_viscosity, de_hourglass;
 
-  void resize(int n_v) {
-    if (pressure.extent(0) == static_cast<std::size_t>(n_v)) return;
-    const std::string l = "hullpoint::dual_hydro::acceleration_parts";
-    pressure = VectorView<Mem>(l + "::pressure", n_v, Dim);
-    deviator = VectorView<Mem>(l + "::deviator", n_v, Dim);
-    viscosity = VectorView<Mem>(l + "::viscosity", n_v, Dim);
-    hourglass = VectorView<Mem>(l + "::hourglass", n_v, Dim);
+  void resize(int n_s, int n_v) {
+    const std::string l = "hullpoint::dual_hydro::rate_parts";
+    if (a_pressure.extent(0) != static_cast<std::size_t>(n_v)) {
+      a_pressure = VectorView<Mem>(l + "::a_pressure", n_v, Dim);
+      a_deviator = VectorView<Mem>(l + "::a_deviator", n_v, Dim);
+      a_viscosity = VectorView<Mem>(l + "::a_viscosity", n_v, Dim);
+      a_hourglass = VectorView<Mem>(l + "::a_hourglass", n_v, Dim);
+    }
+    if (de_pressure.extent(0) != static_cast<std::size_t>(n_s)) {
+      de_pressure = ScalarView<Mem>(l + "::de_pressure", n_s);
+      de_deviator = ScalarView<Mem>(l + "::de_deviator", n_s);
+      de_viscosity = ScalarView<Mem>(l + "::de_viscosity", n_s);
+      de_hourglass = ScalarView<Mem>(l + "::de_hourglass", n_s);
+    }
   }
 };
 
@@ -297,34 +306,53 @@ class DualHydroStepper {
     detail::add_entry_acceleration<D>(space_, mirrors_, transpose_, entry_force_, y.velocity.mass, r.uv);
   }
 
-  // Diagnostics: the velocity points' acceleration at state y split by what
-  // drives it: the pressure, the deviatoric stress and the viscosity (each
-  // the divergence, or the compatible force, of its share of the acting
-  // stress under the same conditions, all linear in it) and the hourglass
-  // damping. They sum to du/dt of evaluate_rates(y). Costs one rate
+  // de/dt = Sigma : D / rho of sigma_ and the last L_ (step 7 without the
+  // damping's heat).
+  void stress_heating(const State& y, const ScalarView<Mem>& de) const {
+    const auto L = L_, sigma = sigma_;
+    const auto rho = y.stress.rho;
+    Kokkos::parallel_for(
+        "hullpoint::dual_hydro::stress_heating", Kokkos::RangePolicy<ExecSpace>(space_, 0, y.stress.size()),
+        KOKKOS_LAMBDA(int i) {
+          double sig[nc];
+          for (int k = 0; k < nc; ++k) sig[k] = sigma(i, k);
+          de(i) = detail::stress_power<Geometry>(sig, load_velocity_gradient<Geometry>(L, i)) / rho(i);
+        });
+  }
+
+  // Diagnostics: the rates at state y split by cause. Each of the pressure,
+  // the deviatoric stress and the viscosity, as its share of the acting
+  // stress under the same conditions, moves the velocity points (divergence
+  // or compatible force) and heats the stress points (its stress power);
+  // the hourglass damping does both too. All of it is linear in the stress,
+  // so the parts sum to du/dt and de/dt of evaluate_rates(y). Costs one rate
   // evaluation and three accelerations; the state and the steps that follow
   // are unchanged (every step evaluates its rates afresh).
-  void acceleration_parts(const State& y, AccelerationParts<D, Mem>& parts,
-                          const std::string& at = "acceleration_parts") {
+  void rate_parts(const State& y, RateParts<D, Mem>& parts, const std::string& at = "rate_parts") {
     const int n_s = y.stress.size(), n_v = y.velocity.size();
-    const std::string l = "hullpoint::dual_hydro::parts";
+    const std::string l = "hullpoint::dual_hydro::rate_parts";
     DualRates<D, Mem> r(n_s, n_v, nc, l + "::rates");
     evaluate_rates(y, r, at);
-    parts.resize(n_v);
+    parts.resize(n_s, n_v);
     const ScalarView<Mem> no_p(l + "::zero_p", n_s);
     const TensorView<Mem> no_tensor(l + "::zero_tensor", n_s, nc);
-    auto part = [&](const auto& p, const auto& S_dev, const auto& Q_visc, const VectorView<Mem>& out) {
+    auto part = [&](const auto& p, const auto& S_dev, const auto& Q_visc, const VectorView<Mem>& a,
+                    const ScalarView<Mem>& de) {
       acting_stress(y, p, S_dev, Q_visc);
       stress_acceleration(y, r, at);
-      Kokkos::deep_copy(space_, out, r.uv);
+      Kokkos::deep_copy(space_, a, r.uv);
+      stress_heating(y, de);
     };
-    part(y.stress.p, no_tensor, no_tensor, parts.pressure);
-    part(no_p, y.stress.S, no_tensor, parts.deviator);
-    part(no_p, no_tensor, Q_, parts.viscosity);
-    Kokkos::deep_copy(space_, parts.hourglass, 0.0);
-    if (hourglass_on())
+    part(y.stress.p, no_tensor, no_tensor, parts.a_pressure, parts.de_pressure);
+    part(no_p, y.stress.S, no_tensor, parts.a_deviator, parts.de_deviator);
+    part(no_p, no_tensor, Q_, parts.a_viscosity, parts.de_viscosity);
+    Kokkos::deep_copy(space_, parts.a_hourglass, 0.0);
+    Kokkos::deep_copy(space_, parts.de_hourglass, 0.0);
+    if (hourglass_on()) {
       detail::add_entry_acceleration<D>(space_, mirrors_, transpose_, hg_.edge_force, y.velocity.mass,
-                                        parts.hourglass);
+                                        parts.a_hourglass);
+      Kokkos::deep_copy(space_, parts.de_hourglass, hg_.heat);
+    }
     space_.fence();
   }
 

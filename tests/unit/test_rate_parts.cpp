@@ -1,9 +1,9 @@
-// DualHydroStepper::acceleration_parts on jittered Noh lattices with noisy
+// DualHydroStepper::rate_parts on jittered Noh lattices with noisy
 // velocities, a pressure gradient, a deviatoric stress, the viscosity and
 // the hourglass damping all acting:
-//   - the pressure, deviator, viscosity and hourglass parts sum to du/dt of
-//     evaluate_rates, with the divergence and the compatible force, in 2-D,
-//     rz and 3-D, symmetry planes on;
+//   - the pressure, deviator, viscosity and hourglass parts sum to du/dt and
+//     de/dt of evaluate_rates, with the divergence and the compatible force,
+//     in 2-D, rz and 3-D, symmetry planes on;
 //   - each part is there (none is zero), and the deviator part vanishes
 //     exactly where S = 0;
 //   - the call leaves the state and the next rate evaluation as they were.
@@ -49,6 +49,14 @@ double largest(const View& v) {
 }
 
 template <class View>
+double largest_scalar(const View& v) {
+  auto h = to_host(v);
+  double m = 0.0;
+  for (std::size_t i = 0; i < h.extent(0); ++i) m = std::max(m, std::abs(h(i)));
+  return m;
+}
+
+template <class View>
 bool same_bits(const View& a, const View& b) {
   auto ha = to_host(a);
   auto hb = to_host(b);
@@ -74,25 +82,47 @@ void check_parts(int cells, StressForce force, bool deviator) {
   stepper.evaluate_rates(y, before, "test");
   const auto p_before = to_host(y.stress.p);
 
-  hullpoint::AccelerationParts<D, Mem> parts;
-  stepper.acceleration_parts(y, parts);
-  const auto a = to_host(before.uv);
-  const auto ap = to_host(parts.pressure), ad = to_host(parts.deviator), aq = to_host(parts.viscosity),
-             ah = to_host(parts.hourglass);
-  double scale = 0.0, worst = 0.0;
-  for (int v = 0; v < n_v; ++v)
-    for (int c = 0; c < D; ++c) {
-      const double sum = ap(v, c) + ad(v, c) + aq(v, c) + ah(v, c);
-      scale = std::max({scale, std::abs(ap(v, c)), std::abs(ad(v, c)), std::abs(aq(v, c)), std::abs(ah(v, c))});
-      worst = std::max(worst, std::abs(sum - a(v, c)));
+  hullpoint::RateParts<D, Mem> parts;
+  stepper.rate_parts(y, parts);
+  {  // du/dt at the velocity points
+    const auto a = to_host(before.uv);
+    const auto ap = to_host(parts.a_pressure), ad = to_host(parts.a_deviator), aq = to_host(parts.a_viscosity),
+               ah = to_host(parts.a_hourglass);
+    double scale = 0.0, worst = 0.0;
+    for (int v = 0; v < n_v; ++v)
+      for (int c = 0; c < D; ++c) {
+        const double sum = ap(v, c) + ad(v, c) + aq(v, c) + ah(v, c);
+        scale = std::max({scale, std::abs(ap(v, c)), std::abs(ad(v, c)), std::abs(aq(v, c)), std::abs(ah(v, c))});
+        worst = std::max(worst, std::abs(sum - a(v, c)));
+      }
+    CHECK(scale > 0.0);
+    CHECK(worst <= 1e-12 * scale);
+    CHECK(largest(parts.a_pressure) > 1e-3 * scale);
+    CHECK(largest(parts.a_viscosity) > 1e-3 * scale);
+    CHECK(largest(parts.a_hourglass) > 1e-6 * scale);
+    if (deviator) CHECK(largest(parts.a_deviator) > 1e-3 * scale);
+    else CHECK(largest(parts.a_deviator) == 0.0);
+  }
+  {  // de/dt at the stress points
+    const auto de = to_host(before.e);
+    const auto ep = to_host(parts.de_pressure), ed = to_host(parts.de_deviator), eq = to_host(parts.de_viscosity),
+               eh = to_host(parts.de_hourglass);
+    double scale = 0.0, worst = 0.0, hourglass_min = 0.0;
+    for (int s = 0; s < n_s; ++s) {
+      const double sum = ep(s) + ed(s) + eq(s) + eh(s);
+      scale = std::max({scale, std::abs(ep(s)), std::abs(ed(s)), std::abs(eq(s)), std::abs(eh(s))});
+      worst = std::max(worst, std::abs(sum - de(s)));
+      hourglass_min = std::min(hourglass_min, eh(s));
     }
-  CHECK(scale > 0.0);
-  CHECK(worst <= 1e-12 * scale);
-  CHECK(largest(parts.pressure) > 1e-3 * scale);
-  CHECK(largest(parts.viscosity) > 1e-3 * scale);
-  CHECK(largest(parts.hourglass) > 1e-6 * scale);
-  if (deviator) CHECK(largest(parts.deviator) > 1e-3 * scale);
-  else CHECK(largest(parts.deviator) == 0.0);
+    CHECK(scale > 0.0);
+    CHECK(worst <= 1e-12 * scale);
+    CHECK(largest_scalar(parts.de_pressure) > 1e-3 * scale);
+    CHECK(largest_scalar(parts.de_viscosity) > 1e-3 * scale);
+    CHECK(largest_scalar(parts.de_hourglass) > 1e-6 * scale);
+    CHECK(hourglass_min >= 0.0);  // the damping only heats
+    if (deviator) CHECK(largest_scalar(parts.de_deviator) > 1e-3 * scale);
+    else CHECK(largest_scalar(parts.de_deviator) == 0.0);
+  }
 
   // Nothing of the state moved, and the next evaluation gives the same bits.
   const auto p_after = to_host(y.stress.p);
@@ -103,11 +133,15 @@ void check_parts(int cells, StressForce force, bool deviator) {
   stepper.evaluate_rates(y, after, "test");
   CHECK(same_bits(before.uv, after.uv));
   CHECK(same_bits(before.S, after.S));
+  auto e_before = to_host(before.e), e_after = to_host(after.e);
+  bool e_same = true;
+  for (int s = 0; s < n_s; ++s) e_same = e_same && std::memcmp(&e_before(s), &e_after(s), sizeof(double)) == 0;
+  CHECK(e_same);
 }
 
 }  // namespace
 
-TEMPLATE_LIST_TEST_CASE("acceleration parts: pressure, deviator, viscosity and hourglass sum to du/dt",
+TEMPLATE_LIST_TEST_CASE("rate parts: pressure, deviator, viscosity and hourglass sum to du/dt and de/dt",
                         "[hydro][diagnostics]", Backends) {
   using Space = TestType;
   for (const StressForce force : {StressForce::divergence, StressForce::compatible}) {
