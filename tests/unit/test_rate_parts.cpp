@@ -39,30 +39,23 @@ void fill_deviator(const hullpoint::TensorView<typename Space::memory_space>& S,
   Kokkos::deep_copy(S, h);
 }
 
+// Largest |value| of a rank-1 or rank-2 View.
 template <class View>
 double largest(const View& v) {
   auto h = to_host(v);
   double m = 0.0;
   for (std::size_t i = 0; i < h.extent(0); ++i)
-    for (std::size_t a = 0; a < h.extent(1); ++a) m = std::max(m, std::abs(h(i, a)));
+    for (std::size_t a = 0; a < h.extent(1); ++a) m = std::max(m, std::abs(h.access(i, a)));
   return m;
 }
 
-template <class View>
-double largest_scalar(const View& v) {
-  auto h = to_host(v);
-  double m = 0.0;
-  for (std::size_t i = 0; i < h.extent(0); ++i) m = std::max(m, std::abs(h(i)));
-  return m;
-}
-
-template <class View>
-bool same_bits(const View& a, const View& b) {
+template <class A, class B>
+bool same_bits(const A& a, const B& b) {
   auto ha = to_host(a);
   auto hb = to_host(b);
   for (std::size_t i = 0; i < ha.extent(0); ++i)
     for (std::size_t c = 0; c < ha.extent(1); ++c)
-      if (std::memcmp(&ha(i, c), &hb(i, c), sizeof(double)) != 0) return false;
+      if (std::memcmp(&ha.access(i, c), &hb.access(i, c), sizeof(double)) != 0) return false;
   return true;
 }
 
@@ -80,7 +73,7 @@ void check_parts(int cells, StressForce force, bool deviator) {
   const int n_s = y.stress.size(), n_v = y.velocity.size();
   hullpoint::DualRates<D, Mem> before(n_s, n_v, Geometry::stress_components, "test::before");
   stepper.evaluate_rates(y, before, "test");
-  const auto p_before = to_host(y.stress.p);
+  const auto p_before = hullpoint::test::host_copy(y.stress.p);  // to_host would alias a host View
 
   hullpoint::RateParts<D, Mem> parts;
   stepper.rate_parts(y, parts);
@@ -116,27 +109,21 @@ void check_parts(int cells, StressForce force, bool deviator) {
     }
     CHECK(scale > 0.0);
     CHECK(worst <= 1e-12 * scale);
-    CHECK(largest_scalar(parts.de_pressure) > 1e-3 * scale);
-    CHECK(largest_scalar(parts.de_viscosity) > 1e-3 * scale);
-    CHECK(largest_scalar(parts.de_hourglass) > 1e-6 * scale);
+    CHECK(largest(parts.de_pressure) > 1e-3 * scale);
+    CHECK(largest(parts.de_viscosity) > 1e-3 * scale);
+    CHECK(largest(parts.de_hourglass) > 1e-6 * scale);
     CHECK(hourglass_min >= 0.0);  // the damping only heats
-    if (deviator) CHECK(largest_scalar(parts.de_deviator) > 1e-3 * scale);
-    else CHECK(largest_scalar(parts.de_deviator) == 0.0);
+    if (deviator) CHECK(largest(parts.de_deviator) > 1e-3 * scale);
+    else CHECK(largest(parts.de_deviator) == 0.0);
   }
 
   // Nothing of the state moved, and the next evaluation gives the same bits.
-  const auto p_after = to_host(y.stress.p);
-  bool p_same = true;
-  for (int s = 0; s < n_s; ++s) p_same = p_same && p_after(s) == p_before(s);
-  CHECK(p_same);
+  CHECK(same_bits(y.stress.p, p_before));
   hullpoint::DualRates<D, Mem> after(n_s, n_v, Geometry::stress_components, "test::after");
   stepper.evaluate_rates(y, after, "test");
   CHECK(same_bits(before.uv, after.uv));
   CHECK(same_bits(before.S, after.S));
-  auto e_before = to_host(before.e), e_after = to_host(after.e);
-  bool e_same = true;
-  for (int s = 0; s < n_s; ++s) e_same = e_same && std::memcmp(&e_before(s), &e_after(s), sizeof(double)) == 0;
-  CHECK(e_same);
+  CHECK(same_bits(before.e, after.e));
 }
 
 }  // namespace

@@ -346,12 +346,13 @@ class DualHydroStepper {
     part(y.stress.p, no_tensor, no_tensor, parts.a_pressure, parts.de_pressure);
     part(no_p, y.stress.S, no_tensor, parts.a_deviator, parts.de_deviator);
     part(no_p, no_tensor, Q_, parts.a_viscosity, parts.de_viscosity);
-    Kokkos::deep_copy(space_, parts.a_hourglass, 0.0);
-    Kokkos::deep_copy(space_, parts.de_hourglass, 0.0);
+    Kokkos::deep_copy(space_, parts.a_hourglass, 0.0);  // add_entry_acceleration adds
     if (hourglass_on()) {
       detail::add_entry_acceleration<D>(space_, mirrors_, transpose_, hg_.edge_force, y.velocity.mass,
                                         parts.a_hourglass);
       Kokkos::deep_copy(space_, parts.de_hourglass, hg_.heat);
+    } else {
+      Kokkos::deep_copy(space_, parts.de_hourglass, 0.0);
     }
     space_.fence();
   }
