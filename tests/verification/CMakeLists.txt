@@ -51,6 +51,17 @@ if(NOT HULLPOINT_HAS_CUDA)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_taylor_reference.py $<TARGET_FILE:taylor_reference>
             ${PROJECT_SOURCE_DIR}/apps/taylor/taylor-cu-190-rz.toml)
 endif()
+# The same for the Noh implosion (issue 7): a classical 1-D Lagrangian code
+# with the paper's viscosity in its 1-D form, checked on the planar exact
+# solution, its energy balance, first-order convergence in cylindrical and
+# spherical symmetry, and its constants against the paper deck's. Under 2 s.
+if(NOT HULLPOINT_HAS_CUDA)
+  add_executable(noh_reference noh_reference.cpp)
+  hullpoint_warnings(noh_reference)
+  add_test(NAME noh_reference_oracle
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_noh_reference.py $<TARGET_FILE:noh_reference>
+            ${PROJECT_SOURCE_DIR}/apps/noh/noh-rz.toml)
+endif()
 # hullpoint-noh against the exact solution (issue 7): the cylindrical
 # paper-size case within the issue's tolerances, the L1 error falling from
 # the rz paper case to its 2x refinement, the 3D octant running to its end,

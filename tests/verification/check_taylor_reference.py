@@ -18,43 +18,18 @@ Usage: check_taylor_reference.py PATH_TO_BINARY DECK   exit 0 if all checks pass
    the zoning's.
 """
 import math
-import subprocess
 import sys
-import tomllib
+
+import reference_code
 
 KEYS = ("final_length_cm", "footprint_radius_cm", "footprint_contact_cm", "t_final_us",
         "max_plastic_strain", "energy_error", "mass_error", "momentum_sign_change_us", "lift_off_us")
 
-failures = []
+check = reference_code.Checks()
 
 
 def run(binary, args, constants=None):
-    """Run the binary and return its machine-readable final lines as a dict of
-    floats; its `constant KEY VALUE` lines go into `constants` when given."""
-    cmd = [binary] + args
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120)  # a healthy -f 2 run takes ~2 s
-    except (OSError, subprocess.TimeoutExpired) as err:
-        sys.exit("FAIL: could not run %s: %s" % (" ".join(cmd), err))
-    if proc.returncode != 0:
-        sys.exit("FAIL: %s exited with %d\n%s" % (" ".join(cmd), proc.returncode, proc.stderr))
-    values = {}
-    for line in proc.stdout.splitlines():
-        parts = line.split()
-        if len(parts) == 2 and parts[0] in KEYS:
-            values[parts[0]] = float(parts[1])
-        elif len(parts) == 3 and parts[0] == "constant" and constants is not None:
-            constants[parts[1]] = float(parts[2])
-    missing = [k for k in KEYS if k not in values]
-    if missing:
-        sys.exit("FAIL: %s printed no %s" % (" ".join(cmd), ", ".join(missing)))
-    return values
-
-
-def check(case, ok, message):
-    print("  %s: %s" % ("ok  " if ok else "FAIL", message))
-    if not ok:
-        failures.append("%s: %s" % (case, message))
+    return reference_code.run(binary, args, KEYS, 120, constants)  # a healthy -f 2 run takes ~2 s
 
 
 def taylor_case(binary):
@@ -91,14 +66,7 @@ def constants_case(binary, deck_path):
     print(case)
     printed = {}
     run(binary, ["-f", "1", "-tend", "0.1"], printed)
-    with open(deck_path, "rb") as f:
-        deck = tomllib.load(f)
-    check(case, len(printed) > 0, "the binary printed %d constants" % len(printed))
-    for key, value in sorted(printed.items()):
-        table, name = key.split(".")
-        in_deck = deck.get(table, {}).get(name)
-        same = in_deck is not None and abs(value - in_deck) <= 1e-12 * abs(in_deck)
-        check(case, same, "%s: reference %.12g, deck %s" % (key, value, in_deck))
+    check.constants(case, printed, deck_path)
 
 
 def refinement_case(binary):
@@ -120,11 +88,7 @@ def main():
     elastic_case(sys.argv[1])
     constants_case(sys.argv[1], sys.argv[2])
     refinement_case(sys.argv[1])
-    if failures:
-        print("FAILED %d check(s):\n  %s" % (len(failures), "\n  ".join(failures)))
-        return 1
-    print("all checks passed")
-    return 0
+    return check.exit_code()
 
 
 if __name__ == "__main__":
