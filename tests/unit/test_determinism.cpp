@@ -1,6 +1,6 @@
 // Determinism (issue 9, part 5): the same input gives bit-identical results
 // on Kokkos::Serial and Kokkos::OpenMP (with whatever thread count OpenMP
-// runs: OMP_NUM_THREADS or --kokkos-threads), and reordering the input
+// runs: OMP_NUM_THREADS or Kokkos's thread flag), and reordering the input
 // points reorders the neighbor sets and nothing else.
 //  - Interior Hull selection (radius candidates, an isotropic pass, then a
 //    blended pass with the first result as previous neighbors), collocated

@@ -109,7 +109,7 @@ def strace_works():
 def launch(app, deck, out, restart, inject=None, env=None):
     """The app on the deck in out; inject = (calls, n) runs it under strace,
     which kills it with SIGKILL on entering the n-th of those calls."""
-    cmd = [app, "--deck", deck, "--out", out, "--quiet", "--kokkos-threads=1"]
+    cmd = [app, "--deck", deck, "--out", out, "--quiet"]
     if restart:
         cmd += ["--restart", restart]
     if inject:
@@ -221,7 +221,7 @@ def resume(app, deck_text, held, work, index):
     t = hf.read_restart(held)["time"]
     out = os.path.join(work, f"resumed_{index:02d}")
     deck = deck_until(deck_text, t + 0.05, os.path.join(work, f"resume_{index:02d}.toml"))
-    r = subprocess.run([app, "--deck", deck, "--out", out, "--quiet", "--restart", held, "--kokkos-threads=1"],
+    r = subprocess.run([app, "--deck", deck, "--out", out, "--quiet", "--restart", held],
                        env=QUICK, capture_output=True, text=True, timeout=120)
     if r.returncode != 0:
         return [f"resuming {os.path.basename(held)} (t = {t}): exit {r.returncode}: {r.stderr.strip()[-400:]}"]
@@ -306,7 +306,7 @@ def main():
                 held.append(copy)
 
     # A last run completes in the folder: it removes the dead runs' temporaries.
-    r = subprocess.run([app, "--deck", deck, "--out", out, "--quiet", "--kokkos-threads=1", "--restart",
+    r = subprocess.run([app, "--deck", deck, "--out", out, "--quiet", "--restart",
                         newest_restart(out)], env=ENV, capture_output=True, text=True, timeout=300)
     if r.returncode != 0:
         problems.append(f"the last run exits {r.returncode}: {r.stderr.strip()[-400:]}")

@@ -12,7 +12,9 @@
       dual with boundary flags): the output the same bytes with 1 and 2
       threads, and the pairs of a row-permuted input, mapped back through
       the permutation, the same pairs.
-The thread count goes in as --kokkos-threads=N and OMP_NUM_THREADS=N; for
+The thread count goes in as OMP_NUM_THREADS=N, which every Kokkos version
+reads (Kokkos's own flag is --kokkos-threads=N up to 4.2 and
+--kokkos-num-threads=N from 3.7 on); for
 hullpoint-noh, summary.json's threads field shows it took.
 """
 
@@ -38,8 +40,7 @@ def env(threads):
 
 
 def run(cmd, threads):
-    r = subprocess.run(cmd + [f"--kokkos-threads={threads}"], env=env(threads), capture_output=True, text=True,
-                       timeout=300)
+    r = subprocess.run(cmd, env=env(threads), capture_output=True, text=True, timeout=300)
     if r.returncode != 0:
         print(f"FAIL: {' '.join(cmd)}: exit {r.returncode}: {r.stderr.strip()[-600:]}")
         sys.exit(1)

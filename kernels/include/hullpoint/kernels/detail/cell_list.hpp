@@ -116,7 +116,7 @@ CellList<Dim, typename ExecSpace::memory_space> build_cell_list(const ExecSpace&
         for (int a = 0; a < Dim; ++a) c[a] = g.cell_coordinate(x(j, a), a);
         const int cell = g.linear_cell(c);
         cell_of(j) = cell;
-        Kokkos::atomic_increment(&offsets(cell + 1));
+        Kokkos::atomic_add(&offsets(cell + 1), 1);  // atomic_increment is deprecated in 4.x
       });
   Kokkos::parallel_scan(
       "hullpoint::cell_list::scan", Kokkos::RangePolicy<ExecSpace>(space, 0, static_cast<int>(ncells + 1)),
