@@ -5,7 +5,8 @@
 //   }
 // Arguments and the whole deck come first, so a bad one costs no Kokkos
 // start and writes nothing (exit_bad_input, the message names the key);
-// then Kokkos, the output folder and run(config, options).
+// then Kokkos (a --kokkos-* argument it does not take is bad input too),
+// the output folder and run(config, options).
 
 #include "app_options.hpp"
 
@@ -33,6 +34,13 @@ int app_main(const char* app, const std::filesystem::path& default_out, int argc
     return exit_bad_input;
   }
   Kokkos::ScopeGuard kokkos(argc, argv);
+  if (const auto unknown = unknown_kokkos_argument(opt, argc, argv); !unknown.empty()) {
+    const char* threads = KOKKOS_VERSION >= 30700 ? "--kokkos-num-threads=N" : "--kokkos-threads=N";
+    std::fprintf(stderr, "%s: unknown argument %s: not an option of Kokkos %d.%d.%d (its thread count: %s or "
+                 "OMP_NUM_THREADS)\n", app, unknown.c_str(), KOKKOS_VERSION / 10000, KOKKOS_VERSION / 100 % 100,
+                 KOKKOS_VERSION % 100, threads);
+    return exit_bad_input;
+  }
   try {
     std::filesystem::create_directories(opt.out);
     // What a killed earlier run left half-written under temporary names.

@@ -38,13 +38,20 @@ AppOptions parse_app_options(const std::string& app, const std::filesystem::path
     } else if (a == "--help" || a == "-h") {
       usage(app, "help");
     } else if (a.rfind("--kokkos", 0) == 0) {
-      continue;  // Kokkos options, read by Kokkos::initialize
+      o.kokkos_args.push_back(a);  // Kokkos options, read by Kokkos::initialize
     } else {
       usage(app, "unknown argument " + a);
     }
   }
   if (!have_deck) usage(app, "--deck is required");
   return o;
+}
+
+std::string unknown_kokkos_argument(const AppOptions& opt, int argc, char* argv[]) {
+  for (const auto& a : opt.kokkos_args)
+    for (int k = 1; k < argc; ++k)
+      if (a == argv[k]) return a;
+  return "";
 }
 
 }  // namespace hullpoint::app

@@ -2,11 +2,12 @@
 // The command line every simulation app shares:
 //   APP --deck FILE [--out DIR] [--restart FILE] [--quiet]
 // plus the exit codes of its outcomes. Kokkos options (--kokkos-...) pass
-// through to Kokkos::initialize.
+// through to Kokkos::initialize; app_main refuses those it does not take.
 
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace hullpoint::app {
 
@@ -18,11 +19,18 @@ struct AppOptions {
   std::filesystem::path out;
   std::optional<std::filesystem::path> restart;
   bool quiet = false;
+  std::vector<std::string> kokkos_args;  // the --kokkos* arguments, left to Kokkos::initialize
 };
 
 // Parses argv; on a bad or missing argument (or --help) prints the problem
 // and the usage line to stderr and exits with exit_bad_input.
 AppOptions parse_app_options(const std::string& app, const std::filesystem::path& default_out, int argc,
                              char* argv[]);
+
+// After Kokkos::initialize(argc, argv), which removes the --kokkos-* options
+// it knows (3.4 to 5.x): the first of opt.kokkos_args still in argv, which
+// this Kokkos does not know (a misspelling, or --kokkos-threads from 4.3 on),
+// or "" when Kokkos took them all.
+std::string unknown_kokkos_argument(const AppOptions& opt, int argc, char* argv[]);
 
 }  // namespace hullpoint::app
