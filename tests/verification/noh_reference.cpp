@@ -22,6 +22,8 @@
 // Build: the CMake target noh_reference (tests/verification), or
 //   g++ -O2 -std=c++17 noh_reference.cpp -o noh_reference
 // Usage: noh_reference [-k 1|2|3] [-n zones] [-a1 x] [-a2 x] [-cfl x] [-tend us] [-profile]
+#include "reference_arguments.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -45,44 +47,19 @@ struct Options {
   bool profile = false;    // -profile: print the final zones
 };
 
-[[noreturn]] void usage_error(const std::string& option, const std::string& what) {
-  std::fprintf(stderr, "noh_reference: option %s: %s\n", option.c_str(), what.c_str());
-  std::exit(2);
-}
-
-double parse_number(const std::string& option, const char* text, bool zero_allowed) {
-  char* end = nullptr;
-  const double x = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(x)) usage_error(option, std::string("invalid number '") + text + "'");
-  if (x < 0 || (!zero_allowed && x == 0))
-    usage_error(option, std::string("value ") + text + (zero_allowed ? " must be >= 0" : " must be > 0"));
-  return x;
-}
-
-int parse_integer(const std::string& option, const char* text, long lo, long hi) {
-  char* end = nullptr;
-  const long v = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || v < lo || v > hi)
-    usage_error(option, "expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi) + ", got '" + text + "'");
-  return static_cast<int>(v);
-}
-
 Options parse_options(int argc, char** argv) {
   Options o;
-  for (int a = 1; a < argc; ++a) {
-    const std::string opt = argv[a];
-    auto value = [&]() -> const char* {
-      if (a + 1 >= argc) usage_error(opt, "missing value");
-      return argv[++a];
-    };
-    if (opt == "-k") o.k = parse_integer(opt, value(), 1, 3);
-    else if (opt == "-n") o.zones = parse_integer(opt, value(), 4, 100000);
-    else if (opt == "-a1") o.a1 = parse_number(opt, value(), true);
-    else if (opt == "-a2") o.a2 = parse_number(opt, value(), true);
-    else if (opt == "-cfl") o.cfl = parse_number(opt, value(), false);
-    else if (opt == "-tend") o.t_end = parse_number(opt, value(), false);
+  reference::Arguments args("noh_reference", argc, argv);
+  while (args.next()) {
+    const std::string& opt = args.option();
+    if (opt == "-k") o.k = args.integer(1, 3);
+    else if (opt == "-n") o.zones = args.integer(4, 100000);
+    else if (opt == "-a1") o.a1 = args.number(true);
+    else if (opt == "-a2") o.a2 = args.number(true);
+    else if (opt == "-cfl") o.cfl = args.number(false);
+    else if (opt == "-tend") o.t_end = args.number(false);
     else if (opt == "-profile") o.profile = true;
-    else usage_error(opt, "unknown option");
+    else args.fail("unknown option");
   }
   return o;
 }

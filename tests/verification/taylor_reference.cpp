@@ -30,6 +30,8 @@
 // -march=native alone lets GCC fuse multiply-adds and changes the last digits).
 // Usage: taylor_reference [-f N] [-wall sym|contact] [-v cm/us] [-tend us]
 //        [-kestop frac] [-cfl x] [-cq x] [-cl x] [-hg x] [-tprint us]
+#include "reference_arguments.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -53,48 +55,25 @@ struct Options {
   double t_print = 5.0;       // -tprint: interval between progress rows, us
 };
 
-[[noreturn]] void usage_error(const std::string& option, const std::string& what) {
-  std::fprintf(stderr, "taylor_reference: option %s: %s\n", option.c_str(), what.c_str());
-  std::exit(2);
-}
-
-// All numeric options are bounded below by zero (zero_allowed: zero itself is accepted).
-double parse_number(const std::string& option, const char* text, bool zero_allowed) {
-  char* end = nullptr;
-  double x = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(x)) usage_error(option, std::string("invalid number '") + text + "'");
-  if (x < 0 || (!zero_allowed && x == 0))
-    usage_error(option, std::string("value ") + text + (zero_allowed ? " must be >= 0" : " must be > 0"));
-  return x;
-}
-
 Options parse_options(int argc, char** argv) {
   Options o;
-  for (int k = 1; k < argc; k++) {
-    const std::string opt = argv[k];
-    auto value = [&]() -> const char* {
-      if (k + 1 >= argc) usage_error(opt, "missing value");
-      return argv[++k];
-    };
-    if (opt == "-f") {
-      const char* s = value();
-      char* end = nullptr;
-      long f = std::strtol(s, &end, 10);
-      if (end == s || *end != '\0' || f < 1 || f > 64) usage_error(opt, std::string("expected an integer in 1..64, got '") + s + "'");
-      o.refine = static_cast<int>(f);
-    } else if (opt == "-wall") {
-      const std::string w = value();
-      if (w != "sym" && w != "contact") usage_error(opt, "expected sym or contact, got '" + w + "'");
+  reference::Arguments args("taylor_reference", argc, argv);
+  while (args.next()) {
+    const std::string& opt = args.option();
+    if (opt == "-f") o.refine = args.integer(1, 64);
+    else if (opt == "-wall") {
+      const std::string w = args.value();
+      if (w != "sym" && w != "contact") args.fail("expected sym or contact, got '" + w + "'");
       o.contact_wall = (w == "contact");
-    } else if (opt == "-v") o.v0 = parse_number(opt, value(), false);
-    else if (opt == "-tend") o.t_end = parse_number(opt, value(), false);
-    else if (opt == "-kestop") o.ke_stop = parse_number(opt, value(), true);
-    else if (opt == "-cfl") o.cfl = parse_number(opt, value(), false);
-    else if (opt == "-cq") o.cq = parse_number(opt, value(), true);
-    else if (opt == "-cl") o.cl = parse_number(opt, value(), true);
-    else if (opt == "-hg") o.hg = parse_number(opt, value(), true);
-    else if (opt == "-tprint") o.t_print = parse_number(opt, value(), false);
-    else usage_error(opt, "unknown option");
+    } else if (opt == "-v") o.v0 = args.number(false);
+    else if (opt == "-tend") o.t_end = args.number(false);
+    else if (opt == "-kestop") o.ke_stop = args.number(true);
+    else if (opt == "-cfl") o.cfl = args.number(false);
+    else if (opt == "-cq") o.cq = args.number(true);
+    else if (opt == "-cl") o.cl = args.number(true);
+    else if (opt == "-hg") o.hg = args.number(true);
+    else if (opt == "-tprint") o.t_print = args.number(false);
+    else args.fail("unknown option");
   }
   return o;
 }
