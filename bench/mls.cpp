@@ -9,6 +9,10 @@
 // fixed-size matrices and LDLT, in a host loop over the default host space,
 // i.e. the same thread count on a CPU build. The /serial variants run the
 // kernel on Kokkos::Serial and the Eigen loop in a plain single-threaded for.
+// The /in_cache variants run the kernel on the default space over a lattice
+// small enough to stay in cache: if their rate is about the full size's,
+// memory bandwidth is not what bounds the kernel, and so neither is its
+// fraction of the triad.
 //
 // bytes_per_second counts the compulsory traffic, each array touched once
 // (neighbour data is shared by 2^dim targets and comes from cache):
@@ -128,12 +132,15 @@ struct Lattice {
   }
 };
 
-// Built once per dimension and shared by the benchmarks: the host setup of
-// 1e6 points takes longer than the kernels. 1000^2 and 100^3 cells.
+// Built once per dimension and size and shared by the benchmarks: the host
+// setup of 1e6 points takes longer than the kernels. 1000^2 and 100^3 cells;
+// in_cache: 128^2 and 24^3 cells, whose arrays (2-4 MB) stay in the last-level
+// cache, so that the memory system cannot be what limits the kernel there.
 template <int D>
-const Lattice<D>& lattice() {
-  static const Lattice<D> lat(hullpoint::bench::problem_size(D == 2 ? 1000 : 100, D == 2 ? 16 : 6));
-  return lat;
+const Lattice<D>& lattice(bool in_cache = false) {
+  static const Lattice<D> full(hullpoint::bench::problem_size(D == 2 ? 1000 : 100, D == 2 ? 16 : 6));
+  static const Lattice<D> cached(hullpoint::bench::problem_size(D == 2 ? 128 : 24, D == 2 ? 16 : 6));
+  return in_cache ? cached : full;
 }
 
 template <class Space, class HostView>
@@ -159,10 +166,10 @@ hullpoint::NeighborList<typename Space::memory_space> to_list(const std::vector<
       "hullpoint::bench::neighbors");
 }
 
-template <class G, class Space>
+template <class G, class Space, bool InCache = false>
 void mls_gradient(benchmark::State& state) {
   constexpr int D = G::dim;
-  const auto& lat = lattice<D>();
+  const auto& lat = lattice<D>(InCache);
   auto sx = to_space<Space>(lat.sx), su = to_space<Space>(lat.su), vx = to_space<Space>(lat.vx),
        vu = to_space<Space>(lat.vu);
   const auto list = to_list<Space>(lat.s2v_off, lat.s2v_idx);
@@ -177,10 +184,10 @@ void mls_gradient(benchmark::State& state) {
   hullpoint::bench::set_rates(state, static_cast<double>(lat.n_s()), lat.gradient_bytes());
 }
 
-template <class G, class Space>
+template <class G, class Space, bool InCache = false>
 void mls_divergence(benchmark::State& state) {
   constexpr int D = G::dim;
-  const auto& lat = lattice<D>();
+  const auto& lat = lattice<D>(InCache);
   auto tx = to_space<Space>(lat.tx), sx = to_space<Space>(lat.sx), sigma = to_space<Space>(lat.sigma);
   const auto list = to_list<Space>(lat.v2s_off, lat.v2s_idx);
   Kokkos::View<double**, Kokkos::LayoutLeft, typename Space::memory_space> div("hullpoint::bench::div", lat.n_t(), D);
@@ -360,6 +367,12 @@ void register_all() {
   add("mls_gradient/3d", mls_gradient<hullpoint::Cartesian3D, Default>);
   add("mls_divergence/2d", mls_divergence<hullpoint::Planar2D, Default>);
   add("mls_divergence/3d", mls_divergence<hullpoint::Cartesian3D, Default>);
+  // The same kernels on the small lattice: a rate close to the full size's
+  // means the full-size run is not limited by memory bandwidth.
+  add("mls_gradient/2d/in_cache", mls_gradient<hullpoint::Planar2D, Default, true>);
+  add("mls_gradient/3d/in_cache", mls_gradient<hullpoint::Cartesian3D, Default, true>);
+  add("mls_divergence/2d/in_cache", mls_divergence<hullpoint::Planar2D, Default, true>);
+  add("mls_divergence/3d/in_cache", mls_divergence<hullpoint::Cartesian3D, Default, true>);
   add("eigen_mls_gradient/2d", [](benchmark::State& s) { eigen_mls_gradient<2>(s, true); });
   add("eigen_mls_gradient/3d", [](benchmark::State& s) { eigen_mls_gradient<3>(s, true); });
   add("eigen_mls_divergence/2d", [](benchmark::State& s) { eigen_mls_divergence<2>(s, true); });

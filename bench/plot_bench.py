@@ -7,7 +7,10 @@ prints the ratios the issues ask for, each from the one run, and draws them.
 Ratios (hullpoint over its baseline, both in the same file): interior_hull
 over qhull_per_particle and qhull_delaunay at one thread, and all threads over
 one; the MLS kernels over the Eigen loops (default space and Serial) and their
-bytes_per_second as a fraction of stream_triad's; the small dense solvers over
+bytes_per_second as a fraction of stream_triad's, and their full-size rate over
+their rate on a lattice that stays in cache (about 1: the kernel is not bound
+by memory bandwidth, so its triad fraction is bounded by its arithmetic, and
+a faster memory would not raise it); the small dense solvers over
 Eigen. noh_step's particle-steps per second against the problem size shows
 whether the cost per particle stays flat. A pair one side of which is missing
 (a --benchmark_filter run) is left out. With repetitions the medians are used.
@@ -71,6 +74,8 @@ def ratio_rows(b):
             pair("MLS", f"{k} {d} over Eigen", f"mls_{k}/{d}", f"eigen_mls_{k}/{d}")
             pair("MLS", f"{k} {d} over Eigen (Serial)", f"mls_{k}/{d}/serial", f"eigen_mls_{k}/{d}/serial")
             pair("MLS triad fraction", f"{k} {d}", f"mls_{k}/{d}", "stream_triad/16777216", "bytes_per_second")
+            pair("MLS full over cached", f"{k} {d} (about 1: not bound by memory)", f"mls_{k}/{d}",
+                 f"mls_{k}/{d}/in_cache")
     for k, dims in (("sym_eigen", ("2d", "3d")), ("spd_solve", ("3d", "4d"))):
         for d in dims:
             pair("dense", f"{k} {d} over Eigen", f"{k}/{d}", f"eigen_{k}/{d}")
@@ -107,7 +112,7 @@ def plot(rows, steps, out):
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "apps", "common"))
     from save_figure import save_figure
 
-    speed = [(f"{g}: {w}", v) for g, w, v in rows if g != "MLS triad fraction"]
+    speed = [(f"{g}: {w}", v) for g, w, v in rows if g not in ("MLS triad fraction", "MLS full over cached")]
     triad = [(w, v) for g, w, v in rows if g == "MLS triad fraction"]
     fig, axes = plt.subplots(1, 3, figsize=(17, 6.5), gridspec_kw={"width_ratios": [2.2, 1, 1.3]})
     ax = axes[0]
