@@ -6,7 +6,8 @@
 // Arguments and the whole deck come first, so a bad one costs no Kokkos
 // start and writes nothing (exit_bad_input, the message names the key);
 // then Kokkos (a --kokkos-* argument it does not take is bad input too),
-// the output folder and run(config, options).
+// the output folder and run(config, options). --kokkos-help only starts
+// Kokkos, which prints its options, and exits with 0.
 
 #include "app_options.hpp"
 
@@ -26,6 +27,10 @@ template <class ReadConfig, class Run>
 int app_main(const char* app, const std::filesystem::path& default_out, int argc, char* argv[],
              ReadConfig&& read_config, Run&& run) {
   const auto opt = parse_app_options(app, default_out, argc, argv);
+  if (opt.kokkos_help) {  // Kokkos::initialize prints its options; nothing else is read or written
+    Kokkos::ScopeGuard kokkos(argc, argv);
+    return 0;
+  }
   decltype(read_config(opt.deck)) cfg;
   try {
     cfg = read_config(opt.deck);

@@ -20,10 +20,13 @@ struct AppOptions {
   std::optional<std::filesystem::path> restart;
   bool quiet = false;
   std::vector<std::string> kokkos_args;  // the --kokkos* arguments, left to Kokkos::initialize
+  bool kokkos_help = false;              // --kokkos-help: Kokkos prints its options, the app runs nothing
 };
 
-// Parses argv; on a bad or missing argument (or --help) prints the problem
-// and the usage line to stderr and exits with exit_bad_input.
+// Parses argv; on a bad or missing argument prints the problem and the usage
+// line to stderr and exits with exit_bad_input; --help prints the usage and
+// the options to stdout and exits with 0. With --kokkos-help no --deck is
+// needed.
 AppOptions parse_app_options(const std::string& app, const std::filesystem::path& default_out, int argc,
                              char* argv[]);
 

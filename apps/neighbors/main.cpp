@@ -14,6 +14,7 @@
 // first selection only. Output: CSV "i,j", 0-based data rows, sorted by i
 // then j, written atomically; stdout: one key=value summary line.
 //
+// --help prints the options, --kokkos-help Kokkos's; both exit with 0.
 // Exit codes: 0 done; 2 bad command line or input (message on stderr naming
 // the option, or the file, line and column; no output file written, an
 // existing one untouched); 1 any other failure.
@@ -77,11 +78,18 @@ int main(int argc, char* argv[]) {
                                       "default 0.75: three parts anisotropic, one part isotropic)");
   app.add_flag("--quiet", quiet, "Do not print the summary line");
 
-  // Help first, before Kokkos, which would print its own for --help.
+  app.footer("Kokkos options (--kokkos-help lists them) are passed on to Kokkos.");
+
+  // Help first, before Kokkos, which would print its own for --help;
+  // --kokkos-help only starts Kokkos, which prints its options.
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     if (arg == "--help" || arg == "-h") {
       std::cout << app.help();
+      return EXIT_SUCCESS;
+    }
+    if (arg == "--kokkos-help") {
+      Kokkos::ScopeGuard kokkos(argc, argv);
       return EXIT_SUCCESS;
     }
   }

@@ -11,6 +11,7 @@
 // previous lists, the rates of METHOD 6.6, the predictor-corrector G13);
 // everything it carries between steps is in the restart file, so a
 // restarted run repeats the original bit for bit.
+// --help prints the options, --kokkos-help Kokkos's; both exit with 0.
 // Exit status: 0 done; 2 bad arguments or deck (the message names the key),
 // or a --restart file that is unreadable or was written for another app or
 // deck (nothing is written);

@@ -13,6 +13,7 @@
 // under J2 plasticity with Johnson-Cook flow stress; everything it carries
 // between steps is in the restart file, so a restarted run repeats the
 // original bit for bit.
+// --help prints the options, --kokkos-help Kokkos's; both exit with 0.
 // Exit status: 0 done; 2 bad arguments or deck (the message names the key),
 // or a --restart file that is unreadable or was written for another app or
 // deck (nothing is written);

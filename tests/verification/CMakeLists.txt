@@ -87,13 +87,17 @@ if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
 endif()
 # Issue 9: hullpoint-noh killed at several moments, every file it left
 # checked (crash_safe_output); the apps' results with 1 and 2 threads and
-# with permuted input compared bit for bit (determinism_*).
+# with permuted input compared bit for bit (determinism_*); their --help and
+# --kokkos-help (app_help).
 if(HULLPOINT_ENABLE_APPS AND HULLPOINT_ENABLE_HDF5 AND NOT HULLPOINT_HAS_CUDA)
   set(_v ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME crash_safe_output COMMAND /usr/bin/python3 ${_v}/check_crash_safe.py $<TARGET_FILE:hullpoint-noh>
                                           ${_v}/noh-rz-small.toml ${CMAKE_CURRENT_BINARY_DIR}/crash_safe)
   add_test(NAME determinism_noh_threads COMMAND /usr/bin/python3 ${_v}/check_determinism.py noh_threads
                                         $<TARGET_FILE:hullpoint-noh> ${_v}/noh-rz-small.toml ${CMAKE_CURRENT_BINARY_DIR}/determinism_noh)
+  add_test(NAME app_help COMMAND /usr/bin/python3 ${_v}/check_app_help.py ${CMAKE_CURRENT_BINARY_DIR}/app_help
+                                 $<TARGET_FILE:hullpoint-noh> $<TARGET_FILE:hullpoint-taylor>
+                                 $<TARGET_FILE:hullpoint-neighbors>)
   set_tests_properties(crash_safe_output PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
   set_tests_properties(determinism_noh_threads PROPERTIES PROCESSORS 2)  # it sets 1 and 2 threads itself
 endif()
