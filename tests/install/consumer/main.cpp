@@ -1,65 +1,112 @@
 // A host code that keeps its particles in plain std::vector storage, wraps
-// them in unmanaged Views (no copy) and calls a hullpoint kernel on them: the
-// MLS velocity gradient of a linear velocity field on a small staggered patch.
+// them in unmanaged Views (no copy) and runs hullpoint's three procedures on
+// them as one step of its own would: candidates by a radius search, the
+// Interior Hull neighbours of each stress point among the velocity points,
+// the MLS velocity gradient over those neighbours, and the tensor viscosity.
+// On a jittered staggered patch it checks what holds exactly: every stress
+// point selects the four corners of its cell (METHOD T-N2), the gradient of
+// a linear velocity field is reproduced, and the viscosity is zero in a
+// uniform translation and positive definite in a uniform compression.
+#include <hullpoint/core/geometry.hpp>
 #include <hullpoint/core/neighbor_list.hpp>
 #include <hullpoint/core/views.hpp>
+#include <hullpoint/kernels/candidate_search.hpp>
+#include <hullpoint/kernels/interior_hull.hpp>
 #include <hullpoint/kernels/mls_gradient.hpp>
+#include <hullpoint/kernels/tensor_viscosity.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
 
+namespace {
+
+using Space = Kokkos::DefaultHostExecutionSpace;
+using Vectors = hullpoint::UnmanagedHostVectorView;
+using Scalars = hullpoint::UnmanagedHostScalarView;
+using StatusView = Kokkos::View<std::uint32_t*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
+
+constexpr int side = 6;                           // velocity nodes per side
+constexpr int nv = side * side, ns = (side - 1) * (side - 1);  // nodes, cell-centre stress points
+
+int fail(const char* what, int i) {
+  std::printf("hullpoint consumer: %s (stress point %d)\n", what, i);
+  return 1;
+}
+
+// Column-major (n, 2) positions on a unit lattice, each point moved by up to
+// 0.05 per axis.
+void place(std::vector<double>& x, int n, int i, double px, double py) {
+  x[i] = px + 0.05 * std::sin(3.0 * i + 1.0);
+  x[n + i] = py + 0.05 * std::cos(5.0 * i);
+}
+
+// u = u0 + G x on both point sets.
+void set_velocity(const std::vector<double>& x, std::vector<double>& u, int n, const double (&u0)[2],
+                  const double (&G)[2][2]) {
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < 2; ++a) u[a * n + i] = u0[a] + G[a][0] * x[i] + G[a][1] * x[n + i];
+}
+
+}  // namespace
+
 int main(int argc, char* argv[]) {
   Kokkos::ScopeGuard kokkos(argc, argv);
-  using Space = Kokkos::DefaultHostExecutionSpace;
-
-  // 3 x 3 velocity nodes and 2 x 2 stress points at the cell centres, all
-  // slightly perturbed; column-major (n, 2) storage as the Views expect.
-  const int nv = 9, ns = 4;
-  const double G[2][2] = {{0.5, -1.25}, {2.0, 0.75}};  // u = u0 + G x
-  std::vector<double> vx(2 * nv), vu(2 * nv), sx(2 * ns), su(2 * ns), L(4 * ns, -1.0);
+  std::vector<double> vx(2 * nv), vu(2 * nv), sx(2 * ns), su(2 * ns), L(4 * ns, -1.0), Q(3 * ns, -1.0);
+  std::vector<double> rho(ns, 1.0), c(ns, 0.5);
   std::vector<std::uint32_t> status(ns, 99u);
-  auto place = [&](std::vector<double>& x, std::vector<double>& u, int n, int i, double px, double py) {
-    x[i] = px + 0.05 * std::sin(3.0 * i + 1.0);
-    x[n + i] = py + 0.05 * std::cos(5.0 * i);
-    for (int a = 0; a < 2; ++a) u[a * n + i] = 0.1 * (a + 1) + G[a][0] * x[i] + G[a][1] * x[n + i];
-  };
-  for (int i = 0; i < nv; ++i) place(vx, vu, nv, i, i % 3, i / 3);
-  for (int i = 0; i < ns; ++i) place(sx, su, ns, i, 0.5 + i % 2, 0.5 + i / 2);
+  for (int i = 0; i < nv; ++i) place(vx, nv, i, i % side, i / side);
+  for (int i = 0; i < ns; ++i) place(sx, ns, i, 0.5 + i % (side - 1), 0.5 + i / (side - 1));
+  const Vectors x_v(vx.data(), nv, 2), u_v(vu.data(), nv, 2), x_s(sx.data(), ns, 2), u_s(su.data(), ns, 2),
+      grad(L.data(), ns, 4), q(Q.data(), ns, 3);
+  const Scalars density(rho.data(), ns), sound_speed(c.data(), ns);
+  const StatusView fit_status(status.data(), ns);
 
-  hullpoint::UnmanagedHostVectorView x_v(vx.data(), nv, 2), u_v(vu.data(), nv, 2), x_s(sx.data(), ns, 2),
-      u_s(su.data(), ns, 2), grad(L.data(), ns, 4);
-  Kokkos::View<std::uint32_t*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>> flags(status.data(), ns);
-
-  // Each stress point's neighbours: the four corners of its cell.
-  auto list = hullpoint::build_neighbor_list(
-      Space(), ns, [](int) { return 4; },
-      [](int i, hullpoint::NeighborSlot s) {
-        const int base = i % 2 + 3 * (i / 2);
-        s[0] = base;
-        s[1] = base + 1;
-        s[2] = base + 3;
-        s[3] = base + 4;
-      });
-  hullpoint::mls_velocity_gradient<hullpoint::Planar2D>(Space(), x_s, u_s, x_v, u_v, list, hullpoint::MlsParams{},
-                                                        grad, flags);
-  Kokkos::fence();
-
+  // Neighbours: candidates within 1.6 spacings, then the Interior Hull.
+  const auto candidates = hullpoint::radius_candidates(Space(), x_s, x_v, 1.6, false);
+  hullpoint::NeighborList<Kokkos::HostSpace> neighbors;
+  hullpoint::select_interior_hull(Space(), x_s, x_v, candidates, hullpoint::InteriorHullParams{}, neighbors);
   for (int i = 0; i < ns; ++i) {
-    if (status[i] != 0u) {
-      std::printf("stress point %d: status %u\n", i, status[i]);
-      return 1;
-    }
-    for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 2; ++b) {
-        const double l = L[(a * 2 + b) * ns + i];
-        if (!(std::abs(l - G[a][b]) <= 1e-12)) {
-          std::printf("stress point %d: L(%d,%d) = %.17g, expected %g\n", i, a, b, l, G[a][b]);
-          return 1;
-        }
-      }
+    const int base = i % (side - 1) + side * (i / (side - 1));
+    const int corners[4] = {base, base + 1, base + side, base + side + 1};
+    if (neighbors.status(i) != hullpoint::neighbor_status::ok || neighbors.count(i) != 4 ||
+        !std::equal(corners, corners + 4, &neighbors.indices(neighbors.offsets(i))))
+      return fail("the Interior Hull did not select the four corners of the cell", i);
   }
-  std::printf("hullpoint consumer: velocity gradient exact on %d stress points\n", ns);
+
+  // The velocity gradient of a linear field.
+  const double u0[2] = {0.3, -0.2}, G[2][2] = {{0.5, -1.25}, {2.0, 0.75}};
+  set_velocity(vx, vu, nv, u0, G);
+  set_velocity(sx, su, ns, u0, G);
+  hullpoint::mls_velocity_gradient<hullpoint::Planar2D>(Space(), x_s, u_s, x_v, u_v, neighbors,
+                                                        hullpoint::MlsParams{}, grad, fit_status);
+  Kokkos::fence();
+  for (int i = 0; i < ns; ++i) {
+    if (status[i] != 0u) return fail("the gradient fit reported a status", i);
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        if (!(std::abs(L[(a * 2 + b) * ns + i] - G[a][b]) <= 1e-12)) return fail("the gradient is not exact", i);
+  }
+
+  // The viscosity: none in a uniform translation (no velocity differences),
+  // positive definite in a uniform compression (every pair approaches).
+  const double none[2][2] = {{0.0, 0.0}, {0.0, 0.0}}, squeeze[2][2] = {{-0.1, 0.0}, {0.0, -0.1}};
+  for (const auto* field : {&none, &squeeze}) {
+    set_velocity(vx, vu, nv, u0, *field);
+    set_velocity(sx, su, ns, u0, *field);
+    hullpoint::tensor_viscosity<hullpoint::Planar2D>(Space(), x_s, u_s, density, sound_speed, x_v, u_v, neighbors,
+                                                     hullpoint::ViscosityParams{}, q);
+    Kokkos::fence();
+    for (int i = 0; i < ns; ++i) {
+      const double xx = Q[i], yy = Q[ns + i], xy = Q[2 * ns + i];  // Voigt order xx, yy, xy
+      if (field == &none && (xx != 0.0 || yy != 0.0 || xy != 0.0))
+        return fail("the viscosity of a uniform translation is not zero", i);
+      if (field == &squeeze && !(xx > 0.0 && yy > 0.0 && xx * yy - xy * xy > 0.0))
+        return fail("the viscosity of a uniform compression is not positive definite", i);
+    }
+  }
+  std::printf("hullpoint consumer: Interior Hull, MLS gradient and tensor viscosity checked on %d stress points\n", ns);
   return 0;
 }
