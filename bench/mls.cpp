@@ -138,9 +138,13 @@ struct Lattice {
 // cache, so that the memory system cannot be what limits the kernel there.
 template <int D>
 const Lattice<D>& lattice(bool in_cache = false) {
+  // Each built on first use only: an in_cache run alone never builds the 1e6 points.
+  if (in_cache) {
+    static const Lattice<D> cached(hullpoint::bench::problem_size(D == 2 ? 128 : 24, D == 2 ? 16 : 6));
+    return cached;
+  }
   static const Lattice<D> full(hullpoint::bench::problem_size(D == 2 ? 1000 : 100, D == 2 ? 16 : 6));
-  static const Lattice<D> cached(hullpoint::bench::problem_size(D == 2 ? 128 : 24, D == 2 ? 16 : 6));
-  return in_cache ? cached : full;
+  return full;
 }
 
 template <class Space, class HostView>
