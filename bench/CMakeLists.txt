@@ -7,6 +7,7 @@ add_executable(hullpoint-bench
   mls.cpp
   tensor_viscosity.cpp
   interior_hull.cpp
+  hull_engine.cpp
   candidate_walk.cpp
   noh_step.cpp)
 find_package(Qhull REQUIRED)
@@ -22,7 +23,7 @@ set(HULLPOINT_BENCH_FAMILIES
   sym_eigen eigen_sym_eigen spd_solve eigen_spd_solve
   mls_gradient mls_divergence eigen_mls_gradient eigen_mls_divergence
   tensor_viscosity
-  interior_hull qhull_per_particle qhull_delaunay
+  interior_hull qhull_per_particle qhull_delaunay hull_engine
   candidate_walk
   noh_step)
 if(HULLPOINT_ENABLE_TESTS AND NOT HULLPOINT_HAS_CUDA)

@@ -6,7 +6,9 @@ prints the ratios the issues ask for, each from the one run, and draws them.
 
 Ratios (hullpoint over its baseline, both in the same file): interior_hull
 over qhull_per_particle and qhull_delaunay at one thread, and all threads over
-one; the MLS kernels over the Eigen loops (default space and Serial) and their
+one; the hull engine over Voronoi-cell clipping on identical candidate sets
+(the measurement behind the choice of algorithm), and the engine's share of
+interior_hull's time at one thread (what any engine change could remove); the MLS kernels over the Eigen loops (default space and Serial) and their
 bytes_per_second as a fraction of stream_triad's, and their full-size rate over
 their rate on a lattice that stays in cache (about 1: the kernel is not bound
 by memory bandwidth, so its triad fraction is bounded by its arithmetic, and
@@ -24,6 +26,8 @@ import os
 import sys
 
 SUFFIXES = ("/manual_time", "/real_time")
+# Groups printed as percentages and kept out of the speed-up figure's bars.
+PERCENT = ("MLS triad fraction", "hull engine share")
 
 
 def load(path):
@@ -69,6 +73,9 @@ def ratio_rows(b):
         threads = b.get(f"interior_hull/{d}/threads:all", {}).get("threads")
         pair("interior hull", f"{d} {int(threads) if threads else 'all'} threads over 1", f"interior_hull/{d}/threads:all",
              f"interior_hull/{d}/threads:1")
+        pair("hull engine", f"{d} hull over Voronoi clipping", f"hull_engine/{d}/inverted_hull", f"hull_engine/{d}/voronoi_clip")
+        pair("hull engine share", f"{d} of interior_hull (1 thread)", f"interior_hull/{d}/threads:1",
+             f"hull_engine/{d}/inverted_hull")
     for k in ("gradient", "divergence"):
         for d in ("2d", "3d"):
             pair("MLS", f"{k} {d} over Eigen", f"mls_{k}/{d}", f"eigen_mls_{k}/{d}")
@@ -97,7 +104,7 @@ def print_table(context, rows, steps):
     print(f"hullpoint-bench on {context.get('execution_space', '?')}, {context.get('num_cpus', '?')} CPUs, "
           f"concurrency {context.get('concurrency', '?')}")
     for group, what, value in rows:
-        text = f"{100 * value:.1f} %" if group == "MLS triad fraction" else f"{value:.2f}x"
+        text = f"{100 * value:.1f} %" if group in PERCENT else f"{value:.2f}x"
         print(f"  {group:<20} {what:<44} {text}")
     for g, v in sorted(steps.items()):
         flat = max(p for _, p in v) / min(p for _, p in v) if v else 0.0
@@ -112,7 +119,7 @@ def plot(rows, steps, out):
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "apps", "common"))
     from save_figure import save_figure
 
-    speed = [(f"{g}: {w}", v) for g, w, v in rows if g not in ("MLS triad fraction", "MLS full over cached")]
+    speed = [(f"{g}: {w}", v) for g, w, v in rows if g not in PERCENT + ("MLS full over cached",)]
     triad = [(w, v) for g, w, v in rows if g == "MLS triad fraction"]
     fig, axes = plt.subplots(1, 3, figsize=(17, 6.5), gridspec_kw={"width_ratios": [2.2, 1, 1.3]})
     ax = axes[0]

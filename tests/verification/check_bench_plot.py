@@ -38,6 +38,7 @@ def main():
         run("stream_triad/16777216", 1e9, bytes_per_second=40e9),
         run("interior_hull/2d/threads:1", 100.0), run("interior_hull/2d/threads:all", 190.0, threads=2),
         run("qhull_per_particle/2d", 4.0), run("qhull_delaunay/2d", 8.0),
+        run("hull_engine/2d/inverted_hull", 250.0), run("hull_engine/2d/voronoi_clip", 200.0),
         run("mls_gradient/3d", 30.0, bytes_per_second=10e9), run("eigen_mls_gradient/3d", 12.0),
         run("mls_gradient/3d/in_cache", 40.0),
         run("noh_step/rz/10000", 5e5, points=9941.0), run("noh_step/rz/100000", 4e5, points=99905.0)]}
@@ -50,10 +51,12 @@ def main():
     for want in ("2d over qhull per particle (1 thread)        25.00x", "2d over qhull Delaunay (1 thread)            12.50x",
                  "2d 2 threads over 1                          1.90x", "gradient 3d over Eigen                       2.50x",
                  "gradient 3d                                  25.0 %", "max/min 1.25",
-                 "MLS full over cached gradient 3d (about 1: not bound by memory)   0.75x"):
+                 "MLS full over cached gradient 3d (about 1: not bound by memory)   0.75x",
+                 "hull engine          2d hull over Voronoi clipping                1.25x",
+                 "hull engine share    2d of interior_hull (1 thread)               40.0 %"):
         if want not in r.stdout:
             fail(f"crafted file: the table lacks '{want}':\n{r.stdout}")
-    if "divergence" in r.stdout or "Delaunay (1 thread)" not in r.stdout:
+    if "divergence" in r.stdout or "Delaunay (1 thread)" not in r.stdout or "3d hull over Voronoi" in r.stdout:
         fail(f"crafted file: rows without both sides, or a missing row:\n{r.stdout}")
 
     # A real smoke run of every family, JSON out, then the table and the figure.
@@ -66,7 +69,8 @@ def main():
     r = run_plot(script, out_json, "--out", png)
     if r.returncode != 0:
         fail(f"real run: exit {r.returncode}: {r.stderr}")
-    for want in ("2d over qhull per particle", "3d over qhull Delaunay", "gradient 3d over Eigen (Serial)",
+    for want in ("2d over qhull per particle", "3d over qhull Delaunay", "2d hull over Voronoi clipping",
+                 "3d of interior_hull (1 thread)", "gradient 3d over Eigen (Serial)",
                  "divergence 2d", "divergence 3d (about 1: not bound by memory)", "spd_solve 4d over Eigen", "noh_step rz", "noh_step 3d"):
         if want not in r.stdout:
             fail(f"real run: the table lacks '{want}':\n{r.stdout}")
