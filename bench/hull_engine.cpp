@@ -30,11 +30,11 @@ namespace {
 namespace hull = hullpoint::detail::hull;
 constexpr int Cap = 96;  // select_interior_hull's default MaxHullPoints
 
-// Flattened point sets: set q holds points [start[q], start[q] + size[q])
-// and its hull order (local indices) at order[order_start[q] ...].
+// Flattened point sets: set q's points start at start[q], and its hull
+// order (nrep[q] local indices) at order[order_start[q]].
 template <int Dim>
 struct CandidateSets {
-  std::vector<int> start, size, order_start, nrep;
+  std::vector<int> start, order_start, nrep;
   std::vector<double> xi, y, r, ynorm, tol;
   std::vector<int> order;
   int count() const { return static_cast<int>(start.size()); }
@@ -59,7 +59,7 @@ CandidateSets<Dim> make_sets(const hullpoint::bench::Lattice& L) {
       }
       if (!(d2 > 0.0)) continue;  // the kernel excludes a candidate at x_i
       hull::push_point(*P, v, P->n);
-      r2max = std::max(r2max, P->r[P->n - 1] * P->r[P->n - 1]);
+      r2max = std::max(r2max, d2);
     }
     const double scale = 1.0 / std::sqrt(r2max);  // the farthest candidate at 1, as the kernel normalises
     for (int t = 0; t < P->n; ++t) {
@@ -68,7 +68,6 @@ CandidateSets<Dim> make_sets(const hullpoint::bench::Lattice& L) {
     }
     hull::canonicalize(*P, params.coincident_tolerance, params.power);
     S.start.push_back(static_cast<int>(S.r.size()));
-    S.size.push_back(P->n);
     S.order_start.push_back(static_cast<int>(S.order.size()));
     S.nrep.push_back(P->nrep);
     for (int t = 0; t < P->n; ++t) {

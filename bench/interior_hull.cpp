@@ -25,8 +25,6 @@ extern "C" {
 #include <cstdio>
 #include <map>
 #include <memory>
-#include <set>
-#include <string>
 #include <vector>
 
 namespace {
